@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+file(GLOB LIDAR_REFINE_BENCH_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(file IN LISTS LIDAR_REFINE_BENCH_FILES)
+    get_filename_component(name "${file}" NAME_WE)
+    add_executable(${name} "${file}")
+    target_link_libraries(${name} PRIVATE lidar_refine::lidar_refine benchmark::benchmark
+                          benchmark::benchmark_main)
+    target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/host")
+    lidar_refine_set_warnings(${name})
+endforeach()

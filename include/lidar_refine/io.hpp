@@ -1,0 +1,51 @@
+#pragma once
+/// @file io.hpp
+/// Reading and writing point clouds; the format is chosen by file extension:
+/// `.las` (LAS 1.0-1.4, point formats 0-10, uncompressed), `.ply` (ascii or binary little
+/// endian), `.xyz` / `.txt` (whitespace-separated `x y z [nx ny nz]`).
+/// Every writer writes a temporary file beside the target and renames it at the end, so an
+/// output is complete or absent.
+
+#include <string>
+
+#include "lidar_refine/point_cloud.hpp"
+
+namespace lidar_refine {
+
+enum class FileFormat { kLas, kPly, kXyz };
+
+/// The format for `path`'s extension (case-insensitive). Throws IoError for `.laz` (compressed
+/// LAS is not supported: decompress it first) and for unknown extensions.
+FileFormat format_from_path(const std::string& path);
+
+/// Options for writers.
+struct WriteOptions {
+    bool write_normals = true;  ///< write normals when the cloud has them
+    bool write_labels = true;   ///< write per-point labels when the cloud has them
+    bool ply_binary = true;     ///< PLY: binary little endian (true) or ascii (false)
+};
+
+/// Reads any supported format. Throws IoError naming the file and the problem.
+PointCloud read_point_cloud(const std::string& path);
+
+/// Writes any supported format (atomically). Throws IoError naming the file and the problem.
+void write_point_cloud(const std::string& path, const PointCloud& cloud,
+                       const WriteOptions& options = {});
+
+PointCloud read_las(const std::string& path);
+void write_las(const std::string& path, const PointCloud& cloud, const WriteOptions& options);
+PointCloud read_ply(const std::string& path);
+void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options);
+PointCloud read_xyz(const std::string& path);
+void write_xyz(const std::string& path, const PointCloud& cloud, const WriteOptions& options);
+
+/// What `lidar-refine info` reports about a file beyond the points themselves.
+struct FileSummary {
+    std::string format;          ///< e.g. "LAS 1.4, point format 6, 38-byte records"
+    std::string crs_kind;        ///< "WKT", "GeoTIFF", or empty when the file carries no CRS
+};
+
+/// Summary of the source file behind `cloud` (from its SourceFormat).
+FileSummary summarise_source(const PointCloud& cloud);
+
+}  // namespace lidar_refine

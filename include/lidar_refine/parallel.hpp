@@ -1,0 +1,19 @@
+#pragma once
+/// @file parallel.hpp
+/// The host's one threading primitive.
+
+#include <cstddef>
+#include <functional>
+
+namespace lidar_refine {
+
+/// Number of worker threads host loops use: LIDAR_REFINE_THREADS if set, else all cores.
+std::size_t host_thread_count();
+
+/// Runs `body(begin, end)` over [0, count) split into contiguous chunks on host_thread_count()
+/// threads. Deterministic as long as `body` writes only to its own range. Exceptions thrown by
+/// `body` are re-thrown on the calling thread (the first one, by chunk order).
+void parallel_for_chunks(std::size_t count,
+                         const std::function<void(std::size_t, std::size_t)>& body);
+
+}  // namespace lidar_refine
