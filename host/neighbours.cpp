@@ -67,11 +67,17 @@ struct PointIndex::Impl {
         }
     }
 
-    // Squared distance in this index's space.
-    double distance_sq(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-        const double dx = a.x() - b.x(), dy = a.y() - b.y();
-        const double dz = space == SearchSpace::k3d ? a.z() - b.z() : 0.0;
-        return dx * dx + dy * dy + dz * dz;
+    // All points with squared distance <= radius_sq, sorted by (distance, index). Taking the
+    // squared radius keeps a k-th neighbour distance exact (sqrt then square may round down).
+    void radius_sq_search(const Eigen::Vector3d& query, double radius_sq,
+                          std::vector<Neighbour>& out) const {
+        out.clear();
+        const auto base = static_cast<std::uint32_t>(static_count);
+        if (static3d) radius_in(*static3d, query.data(), radius_sq, 0, out);
+        if (static2d) radius_in(*static2d, query.data(), radius_sq, 0, out);
+        if (dynamic3d) radius_in(*dynamic3d, query.data(), radius_sq, base, out);
+        if (dynamic2d) radius_in(*dynamic2d, query.data(), radius_sq, base, out);
+        std::sort(out.begin(), out.end(), closer);
     }
 
     template <class Tree>
@@ -107,13 +113,7 @@ void PointIndex::radius_search(const Eigen::Vector3d& query, double radius,
                                std::vector<Neighbour>& out) const {
     out.clear();
     if (!(radius >= 0.0)) return;
-    const double radius_sq = radius * radius;
-    const auto base = static_cast<std::uint32_t>(impl_->static_count);
-    if (impl_->static3d) Impl::radius_in(*impl_->static3d, query.data(), radius_sq, 0, out);
-    if (impl_->static2d) Impl::radius_in(*impl_->static2d, query.data(), radius_sq, 0, out);
-    if (impl_->dynamic3d) Impl::radius_in(*impl_->dynamic3d, query.data(), radius_sq, base, out);
-    if (impl_->dynamic2d) Impl::radius_in(*impl_->dynamic2d, query.data(), radius_sq, base, out);
-    std::sort(out.begin(), out.end(), closer);
+    impl_->radius_sq_search(query, radius * radius, out);
 }
 
 void PointIndex::knn_search(const Eigen::Vector3d& query, std::size_t k,
@@ -146,7 +146,7 @@ void PointIndex::knn_search(const Eigen::Vector3d& query, std::size_t k,
     if (out.size() > k && out[k - 1].distance_sq == out[k].distance_sq) {
         const double kth = out[k - 1].distance_sq;
         std::vector<Neighbour> ties;
-        radius_search(query, std::sqrt(kth), ties);
+        impl_->radius_sq_search(query, kth, ties);
         out = std::move(ties);
     }
     if (out.size() > k) out.resize(k);

@@ -30,6 +30,8 @@ struct SceneOptions {
     double keep_fraction = 1.0;         ///< random subsample kept, in (0, 1]
     int holes = 0;                      ///< extra random circular holes cut into the roofs
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< added to every world coordinate
+    /// Scenes that scale (the tile) grow their area to give about this many points; 0 = default.
+    std::size_t target_points = 0;
     /// Throws InvalidParameter naming the field when a value is out of range.
     void validate() const;
 };
