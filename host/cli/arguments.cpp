@@ -35,8 +35,8 @@ std::vector<std::string> parse_arguments(const std::vector<std::string>& args,
         }
         const std::size_t wanted = spec->value_names.size();
         if (!values.empty() && wanted != 1) {
-            throw UsageError(command + ": option '" + flag + "' takes " +
-                             std::to_string(wanted) + " values, not '=VALUE'");
+            throw UsageError(command + ": option '" + flag + "' takes " + std::to_string(wanted) +
+                             " values, not '=VALUE'");
         }
         while (values.size() < wanted) {
             if (i + 1 >= args.size()) {

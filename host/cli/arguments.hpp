@@ -11,7 +11,7 @@ namespace lidar_refine::cli {
 
 /// A usage mistake: unknown option, missing or malformed value (exit code 2).
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

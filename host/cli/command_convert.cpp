@@ -12,7 +12,10 @@ int run_convert(const std::vector<std::string>& args) {
     bool quiet = false;
     bool ascii = false;
     const std::vector<OptionSpec> table = {
-        {"--ply-ascii", {}, "write PLY as ascii instead of binary little endian", store_true(ascii)},
+        {"--ply-ascii",
+         {},
+         "write PLY as ascii instead of binary little endian",
+         store_true(ascii)},
         {"--quiet", {}, "print nothing on success", store_true(quiet)},
     };
     for (const auto& a : args) {

@@ -20,27 +20,46 @@ Sampling parse_sampling(const std::string& text) {
 
 std::vector<OptionSpec> scene_options(SceneOptions& options) {
     return {
-        {"--density", {"PTS_PER_M2"}, "points per square metre on the roofs (default: scene's own)",
+        {"--density",
+         {"PTS_PER_M2"},
+         "points per square metre on the roofs (default: scene's own)",
          store_double(options.density, "--density")},
-        {"--sampling", {"MODE"}, "grid, jitter, random or scanlines (aerial pattern)",
-         [&options](const std::vector<std::string>& v) { options.sampling = parse_sampling(v[0]); }},
-        {"--noise", {"SIGMA_M"}, "Gaussian noise standard deviation, metres",
+        {"--sampling",
+         {"MODE"},
+         "grid, jitter, random or scanlines (aerial pattern)",
+         [&options](const std::vector<std::string>& v) {
+             options.sampling = parse_sampling(v[0]);
+         }},
+        {"--noise",
+         {"SIGMA_M"},
+         "Gaussian noise standard deviation, metres",
          store_double(options.noise_sigma, "--noise")},
-        {"--seed", {"N"}, "random seed (default 1)",
+        {"--seed",
+         {"N"},
+         "random seed (default 1)",
          [&options](const std::vector<std::string>& v) {
              const long long seed = parse_integer("--seed", v[0]);
              if (seed < 0) throw UsageError("--seed: must be non-negative, got " + v[0]);
              options.seed = static_cast<std::uint64_t>(seed);
          }},
-        {"--keep", {"FRACTION"}, "random fraction of the samples kept, in (0, 1]",
+        {"--keep",
+         {"FRACTION"},
+         "random fraction of the samples kept, in (0, 1]",
          store_double(options.keep_fraction, "--keep")},
-        {"--holes", {"K"}, "cut K random circular holes into the roofs", store_int(options.holes, "--holes")},
-        {"--offset", {"X", "Y", "Z"}, "added to every coordinate, metres (e.g. 500000 4000000 0)",
+        {"--holes",
+         {"K"},
+         "cut K random circular holes into the roofs",
+         store_int(options.holes, "--holes")},
+        {"--offset",
+         {"X", "Y", "Z"},
+         "added to every coordinate, metres (e.g. 500000 4000000 0)",
          [&options](const std::vector<std::string>& v) {
              options.offset = {parse_double("--offset", v[0]), parse_double("--offset", v[1]),
                                parse_double("--offset", v[2])};
          }},
-        {"--points", {"N"}, "scenes that scale (tile): about N points",
+        {"--points",
+         {"N"},
+         "scenes that scale (tile): about N points",
          [&options](const std::vector<std::string>& v) {
              const long long n = parse_integer("--points", v[0]);
              if (n < 0) throw UsageError("--points: must be non-negative, got " + v[0]);
@@ -97,7 +116,8 @@ int run_eval(const std::vector<std::string>& args) {
     options.noise_sigma = -1.0;
     double spacing = 0.0;
     auto table = scene_options(options);
-    table.push_back({"--spacing", {"METRES"},
+    table.push_back({"--spacing",
+                     {"METRES"},
                      "coverage threshold, metres (default: the scene's nominal spacing)",
                      store_double(spacing, "--spacing")});
     if (wants_help(args)) {
@@ -113,7 +133,8 @@ int run_eval(const std::vector<std::string>& args) {
         throw UsageError("eval: expected SCENE CLOUD, got " + std::to_string(positional.size()) +
                          " arguments (see lidar-refine eval --help)");
     }
-    if (spacing < 0.0) throw UsageError("--spacing: must be positive, got " + std::to_string(spacing));
+    if (spacing < 0.0)
+        throw UsageError("--spacing: must be positive, got " + std::to_string(spacing));
     const SyntheticScene scene = make_scene(positional[0], options);
     const PointCloud cloud = read_point_cloud(positional[1]);
     if (spacing == 0.0) spacing = scene.nominal_spacing;

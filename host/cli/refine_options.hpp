@@ -1,0 +1,28 @@
+#pragma once
+// The option table of `lidar-refine refine`: one place maps each flag to its parameter field,
+// and the same strings feed parsing, --help, error messages and the README's parameter table.
+
+#include <string>
+#include <vector>
+
+#include "cli/arguments.hpp"
+#include "lidar_refine/params.hpp"
+
+namespace lidar_refine::cli {
+
+/// Everything `refine` accepts besides the two paths.
+struct RefineCommandOptions {
+    RefineParams params;
+    std::string steps = "smooth,upsample,enhance";
+    std::string backend = "auto";
+    std::string device;
+    std::string classes;  ///< empty = the default rule (6 when present, else all)
+    std::string report_path;
+    bool quiet = false;
+    bool ply_ascii = false;
+};
+
+/// The table for `options`; the lambdas write into it, so it must outlive the table.
+std::vector<OptionSpec> refine_option_table(RefineCommandOptions& options);
+
+}  // namespace lidar_refine::cli
