@@ -3,8 +3,7 @@ include(GoogleTest)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 file(GLOB LIDAR_REFINE_TEST_SUPPORT CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
-add_library(lidar_refine_test_support STATIC ${LIDAR_REFINE_TEST_SUPPORT}
-            "${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp")
+add_library(lidar_refine_test_support STATIC ${LIDAR_REFINE_TEST_SUPPORT})
 target_link_libraries(lidar_refine_test_support PUBLIC lidar_refine::lidar_refine GTest::gtest)
 target_include_directories(lidar_refine_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                            "${PROJECT_SOURCE_DIR}/host")

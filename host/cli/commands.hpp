@@ -13,6 +13,7 @@ int run_info(const std::vector<std::string>& args);
 int run_synth(const std::vector<std::string>& args);
 int run_eval(const std::vector<std::string>& args);
 int run_convert(const std::vector<std::string>& args);
+int run_devices(const std::vector<std::string>& args);
 
 /// Prints the top-level usage to `out`.
 void print_usage(std::FILE* out);

@@ -23,6 +23,7 @@ int dispatch(const std::string& command, const std::vector<std::string>& args) {
     if (command == "synth") return cli::run_synth(args);
     if (command == "eval") return cli::run_eval(args);
     if (command == "convert") return cli::run_convert(args);
+    if (command == "devices") return cli::run_devices(args);
     if (command == "--version" || command == "version") {
         std::printf("lidar-refine %s\n", lidar_refine::kVersion);
         return 0;

@@ -17,6 +17,7 @@ void print_usage(std::FILE* out) {
                  "  synth SCENE OUTPUT    write a synthetic scene with analytic ground truth\n"
                  "  eval SCENE CLOUD      JSON metrics of CLOUD against SCENE's truth\n"
                  "  convert INPUT OUTPUT  read and write with no processing\n"
+                 "  devices               list the OpenCL devices (for --device)\n"
                  "\n"
                  "`lidar-refine COMMAND --help` lists a command's options.\n"
                  "Exit status: 0 success, 1 input or runtime error, 2 usage error.\n",
