@@ -37,12 +37,17 @@ set(LIDAR_REFINE_TEST_LABELS
     "point_cloud_test=unit"
     "las_test=io"
     "las_real_data_test=io"
+    "las_extra_bytes_test=io"
+    "las_errors_test=io"
     "ply_test=io"
     "xyz_test=io"
     "bad_input_test=io"
     "synth_test=unit"
     "metrics_test=unit"
-    "cli_test=cli")
+    "cli_test=cli"
+    "opencl_infrastructure_test=opencl"
+    "opencl_equivalence_test=opencl,equivalence"
+    "opencl_determinism_test=opencl")
 file(GLOB LIDAR_REFINE_TEST_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(file IN LISTS LIDAR_REFINE_TEST_FILES)
     get_filename_component(name "${file}" NAME_WE)

@@ -1,0 +1,278 @@
+// LAS 1.0-1.4 reader and writer (uncompressed, point formats 0-10), written from the ASPRS
+// LAS 1.4 R15 specification; Debian ships no LAS library, so the layouts are our own.
+//
+// Every point's raw record is kept, so a write reproduces each attribute bit-exact and only
+// replaces X/Y/Z; header counts, by-return counts and bounds are recomputed. The point block
+// is read and written in bulk: disk speed, not per-point calls, bounds the time.
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include "io/atomic_file.hpp"
+#include "io/las_bytes.hpp"
+#include "io/las_format.hpp"
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/io.hpp"
+#include "lidar_refine/log.hpp"
+
+namespace lidar_refine {
+namespace {
+
+using namespace las;
+
+std::string where(const std::string& path) { return "las: '" + path + "': "; }
+
+// A read-only file with positioned bulk reads.
+class InputFile {
+  public:
+    explicit InputFile(const std::string& path) : path_(path) {
+        file_ = std::fopen(path.c_str(), "rb");
+        if (!file_) throw IoError("las: cannot open '" + path + "': " + std::strerror(errno));
+        struct stat info {};
+        if (::fstat(::fileno(file_), &info) != 0 || !S_ISREG(info.st_mode)) {
+            std::fclose(file_);
+            throw IoError("las: '" + path + "' is not a regular file");
+        }
+        size_ = static_cast<std::uint64_t>(info.st_size);
+    }
+    ~InputFile() { std::fclose(file_); }
+    InputFile(const InputFile&) = delete;
+    InputFile& operator=(const InputFile&) = delete;
+
+    std::uint64_t size() const { return size_; }
+
+    void read(std::uint64_t offset, std::size_t count, std::uint8_t* out) {
+        if (count == 0) return;
+        if (::fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0 ||
+            std::fread(out, 1, count, file_) != count) {
+            throw IoError(where(path_) + "read of " + std::to_string(count) + " bytes at " +
+                          std::to_string(offset) + " failed");
+        }
+    }
+    std::vector<std::uint8_t> read(std::uint64_t offset, std::size_t count) {
+        std::vector<std::uint8_t> bytes(count);
+        read(offset, count, bytes.data());
+        return bytes;
+    }
+
+  private:
+    std::string path_;
+    std::FILE* file_ = nullptr;
+    std::uint64_t size_ = 0;
+};
+
+void check_point_block(const LasHeader& h, std::uint64_t file_size, const std::string& path) {
+    const std::uint64_t available = file_size - h.point_data_offset;
+    if (h.point_count > available / h.record_length) {
+        const long double expected = static_cast<long double>(h.point_count) * h.record_length;
+        throw IoError(where(path) + "point count " + std::to_string(h.point_count) +
+                      " exceeds file size (expected " +
+                      std::to_string(static_cast<unsigned long long>(
+                          std::min<long double>(expected, 1.8e19L))) +
+                      " bytes of " + std::to_string(h.record_length) + "-byte records from byte " +
+                      std::to_string(h.point_data_offset) + ", got " + std::to_string(available) +
+                      ")");
+    }
+    if (h.point_count > std::numeric_limits<std::uint32_t>::max()) {
+        throw IoError(where(path) + std::to_string(h.point_count) +
+                      " points exceed the 4294967295 lidar-refine can index");
+    }
+}
+
+void read_evlrs(InputFile& file, std::uint64_t points_end, const std::string& path,
+                LasSourceFormat& source) {
+    const LasHeader& h = source.header;
+    if (h.evlr_count == 0) {
+        if (file.size() > points_end) {
+            log_warning(where(path) + std::to_string(file.size() - points_end) +
+                        " bytes after the point data belong to no EVLR; they are not carried");
+        }
+        return;
+    }
+    if (h.first_evlr < points_end) {
+        throw IoError(where(path) + "first EVLR at byte " + std::to_string(h.first_evlr) +
+                      " overlaps the point data (which ends at byte " + std::to_string(points_end) +
+                      ")");
+    }
+    std::uint64_t pos = h.first_evlr;
+    for (std::uint32_t k = 0; k < h.evlr_count; ++k) {
+        const auto truncated = [&] {
+            return IoError(where(path) + "truncated EVLR " + std::to_string(k + 1) + " of " +
+                           std::to_string(h.evlr_count) + " at byte " + std::to_string(pos) +
+                           " (file has " + std::to_string(file.size()) + " bytes)");
+        };
+        if (pos > file.size() || file.size() - pos < kEvlrHeaderSize) throw truncated();
+        LasVariableRecord record;
+        record.header = file.read(pos, kEvlrHeaderSize);
+        const std::uint64_t length = load_u64(record.header.data() + 20);
+        if (length > file.size() - pos - kEvlrHeaderSize) throw truncated();
+        if (pos == h.waveform_start) source.waveform_evlr = static_cast<int>(k);
+        record.payload = file.read(pos + kEvlrHeaderSize, static_cast<std::size_t>(length));
+        pos += kEvlrHeaderSize + length;
+        source.evlrs.push_back(std::move(record));
+    }
+}
+
+void read_extra_fields(const std::string& path, LasSourceFormat& source) {
+    const int in_vlrs = find_extra_bytes_record(source.vlrs);
+    const int in_evlrs = find_extra_bytes_record(source.evlrs);
+    const LasVariableRecord* record = nullptr;
+    if (in_vlrs >= 0) record = &source.vlrs[in_vlrs];
+    if (!record && in_evlrs >= 0) record = &source.evlrs[in_evlrs];
+    if (!record) return;
+    source.extra_fields = parse_extra_bytes(record->payload, source.header.point_format,
+                                            source.header.record_length, path);
+}
+
+// NormalX/Y/Z and label are the fields lidar-refine writes; reading them back lets a second
+// run start from the first run's normals and labels.
+void read_tool_fields(const LasSourceFormat& source, const SourceRecords& records,
+                      const std::string& path, PointCloud& cloud) {
+    const std::size_t n = records.count();
+    const ExtraBytesField* nx = find_field(source.extra_fields, "NormalX");
+    const ExtraBytesField* ny = find_field(source.extra_fields, "NormalY");
+    const ExtraBytesField* nz = find_field(source.extra_fields, "NormalZ");
+    if (nx && ny && nz && nx->is_scalar() && ny->is_scalar() && nz->is_scalar()) {
+        std::vector<Eigen::Vector3d> normals(n);
+        bool finite = true;
+        for (std::size_t i = 0; i < n && finite; ++i) {
+            const std::uint8_t* rec = records.record(i);
+            normals[i] = {decode_field(*nx, rec), decode_field(*ny, rec), decode_field(*nz, rec)};
+            finite = normals[i].allFinite();
+        }
+        if (finite) cloud.normals = std::move(normals);
+        if (!finite) log_warning(where(path) + "NormalX/Y/Z hold non-finite values; ignored");
+    }
+    const ExtraBytesField* label = find_field(source.extra_fields, "label");
+    if (label && label->data_type >= 1 && label->data_type <= 8) {
+        std::vector<PointLabel> labels(n);
+        bool valid = true;
+        for (std::size_t i = 0; i < n && valid; ++i) {
+            const double v = decode_field(*label, records.record(i));
+            valid = v >= LR_LABEL_INTERIOR && v <= LR_LABEL_INSERTED_FEATURE && v == std::floor(v);
+            labels[i] = static_cast<PointLabel>(valid ? static_cast<int>(v) : 0);
+        }
+        if (valid) cloud.labels = std::move(labels);
+        if (!valid) log_warning(where(path) + "field 'label' is not a lidar-refine label; ignored");
+    }
+}
+
+PointCloud make_cloud(const LasSourceFormat& source, std::shared_ptr<SourceRecords> records,
+                      const std::string& path) {
+    const LasHeader& h = source.header;
+    const std::size_t n = records->count();
+    std::vector<Eigen::Vector3d> world(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t* rec = records->record(i);
+        for (int a = 0; a < 3; ++a) world[i][a] = load_i32(rec + 4 * a) * h.scale[a] + h.offset[a];
+    }
+    PointCloud cloud = make_point_cloud(std::move(world));
+    cloud.classification.resize(n);
+    const bool extended = is_extended_format(h.point_format);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t* rec = records->record(i);
+        cloud.classification[i] = extended ? rec[16] : static_cast<std::uint8_t>(rec[15] & 0x1F);
+    }
+    read_tool_fields(source, *records, path, cloud);
+    cloud.source_index.resize(n);
+    for (std::size_t i = 0; i < n; ++i) cloud.source_index[i] = static_cast<std::uint32_t>(i);
+    cloud.records = std::move(records);
+    return cloud;
+}
+
+}  // namespace
+
+PointCloud read_las(const std::string& path) {
+    InputFile file(path);
+    auto source = std::make_shared<LasSourceFormat>();
+    const auto prefix = file.read(
+        0, static_cast<std::size_t>(std::min<std::uint64_t>(file.size(), standard_header_size(4))));
+    source->header = parse_header(prefix, file.size(), path);
+    const LasHeader& h = source->header;
+    const auto head = file.read(
+        0, static_cast<std::size_t>(std::min<std::uint64_t>(file.size(), h.point_data_offset)));
+    source->header_bytes.assign(head.begin(), head.begin() + h.header_size);
+    parse_vlrs(head, file.size(), path, *source);
+    check_point_block(h, file.size(), path);
+
+    auto records = std::make_shared<SourceRecords>();
+    records->record_size = h.record_length;
+    records->bytes =
+        file.read(h.point_data_offset, static_cast<std::size_t>(h.point_count * h.record_length));
+    const std::uint64_t points_end = h.point_data_offset + records->bytes.size();
+    if (h.version_minor >= 4) {
+        read_evlrs(file, points_end, path, *source);
+    } else {
+        source->trailing = file.read(points_end, file.size() - points_end);
+    }
+    read_extra_fields(path, *source);
+    records->format = source;
+    return make_cloud(*source, std::move(records), path);
+}
+
+void write_las(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
+    validate_point_cloud(cloud, "las: '" + path + "'");
+    LasOutputLayout layout = plan_output(cloud, options, path);
+
+    LasPlacement placement;
+    placement.vlr_count = static_cast<std::uint32_t>(layout.vlrs.size());
+    placement.record_length = static_cast<std::uint16_t>(layout.record_length);
+    placement.point_data_offset = layout.header.size() + layout.gap.size();
+    for (const auto& vlr : layout.vlrs) placement.point_data_offset += vlr.size();
+    const std::uint64_t points_end =
+        placement.point_data_offset + cloud.size() * layout.record_length;
+    placement.evlr_count = static_cast<std::uint32_t>(layout.evlrs.size());
+    placement.first_evlr = layout.evlrs.empty() ? 0 : points_end;
+    placement.waveform_start = layout.source_waveform_start;
+    if (layout.waveform_evlr >= 0) {
+        placement.waveform_start = points_end;
+        for (int k = 0; k < layout.waveform_evlr; ++k)
+            placement.waveform_start += layout.evlrs[k].size();
+    } else if (layout.version_minor == 3 &&
+               layout.source_waveform_start >= layout.source_points_end &&
+               layout.source_waveform_start != 0) {
+        // LAS 1.3 keeps waveform data after the points; it moves with them.
+        placement.waveform_start =
+            points_end + (layout.source_waveform_start - layout.source_points_end);
+    }
+
+    AtomicFile file(path);
+    std::ofstream& out = file.stream();
+    const auto put = [&out](const std::vector<std::uint8_t>& bytes) {
+        out.write(reinterpret_cast<const char*>(bytes.data()),
+                  static_cast<std::streamsize>(bytes.size()));
+    };
+    put(layout.header);  // rewritten below once the totals are known
+    for (const auto& vlr : layout.vlrs) {
+        put(vlr.header);
+        put(vlr.payload);
+    }
+    put(layout.gap);
+    constexpr std::size_t kChunk = 65536;
+    std::vector<std::uint8_t> block(std::min(cloud.size(), kChunk) * layout.record_length);
+    LasTotals totals;
+    for (std::size_t begin = 0; begin < cloud.size(); begin += kChunk) {
+        const std::size_t end = std::min(cloud.size(), begin + kChunk);
+        build_records(layout, cloud, begin, end, block.data(), totals, path);
+        out.write(reinterpret_cast<const char*>(block.data()),
+                  static_cast<std::streamsize>((end - begin) * layout.record_length));
+    }
+    for (const auto& evlr : layout.evlrs) {
+        put(evlr.header);
+        put(evlr.payload);
+    }
+    put(layout.trailing);
+    finish_header(layout.header, layout.version_minor, layout.point_format, layout.scale,
+                  layout.offset, totals, placement, path);
+    out.seekp(0);
+    put(layout.header);
+    file.commit();
+}
+
+}  // namespace lidar_refine

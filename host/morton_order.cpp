@@ -1,0 +1,60 @@
+#include "morton_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lidar_refine {
+namespace {
+
+constexpr double kCells = 65535.0;
+
+// Spreads the 16 bits of v to the even bit positions of a 32-bit word.
+std::uint32_t spread_bits(std::uint32_t v) {
+    v &= 0xffffu;
+    v = (v | (v << 8)) & 0x00ff00ffu;
+    v = (v | (v << 4)) & 0x0f0f0f0fu;
+    v = (v | (v << 2)) & 0x33333333u;
+    v = (v | (v << 1)) & 0x55555555u;
+    return v;
+}
+
+std::uint32_t quantise(double value, double low, double scale) {
+    const double cell = std::floor((value - low) * scale);
+    return static_cast<std::uint32_t>(std::clamp(cell, 0.0, kCells));
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3d>& positions) {
+    const std::size_t n = positions.size();
+    double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x;
+    double min_y = min_x, max_y = -min_x;
+    for (const auto& p : positions) {
+        min_x = std::min(min_x, p.x());
+        max_x = std::max(max_x, p.x());
+        min_y = std::min(min_y, p.y());
+        max_y = std::max(max_y, p.y());
+    }
+    // One scale for both axes keeps the cells square, so the curve's locality holds in metres.
+    const double extent = std::max(max_x - min_x, max_y - min_y);
+    const double scale = extent > 0.0 && std::isfinite(extent) ? kCells / extent : 0.0;
+    std::vector<std::uint64_t> keys(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t cell = spread_bits(quantise(positions[i].x(), min_x, scale)) |
+                                   (spread_bits(quantise(positions[i].y(), min_y, scale)) << 1);
+        keys[i] = (static_cast<std::uint64_t>(cell) << 32) | i;
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(keys[k]);
+    return order;
+}
+
+std::vector<std::uint32_t> invert_permutation(const std::vector<std::uint32_t>& order) {
+    std::vector<std::uint32_t> inverse(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) inverse[order[k]] = static_cast<std::uint32_t>(k);
+    return inverse;
+}
+
+}  // namespace lidar_refine

@@ -1,0 +1,27 @@
+// SPEC 2.3: boundary directions on the device (kernels/boundary_direction.cl).
+#include "opencl/opencl_stages.hpp"
+
+namespace lidar_refine::opencl {
+
+void estimate_boundary_directions(Session& session, Workspace& ws,
+                                  const std::vector<Eigen::Vector3d>& positions,
+                                  const NeighbourLists& neighbours,
+                                  std::vector<Eigen::Vector3d>& directions_out) {
+    const std::size_t n = positions.size();
+    cl_command_queue queue = session.queue();
+    ws.prepare(queue, n);
+    upload_positions(queue, positions, ws.positions);
+    upload_lists(queue, neighbours, n, "boundary directions: neighbour lists", ws.lists_a);
+    cl_kernel kernel = session.kernel("boundary_direction");
+    Args(kernel)
+        .buffer(ws.positions.buffer())
+        .value(ws.stride())
+        .value(static_cast<std::int32_t>(n))
+        .buffer(ws.lists_a.offsets)
+        .buffer(ws.lists_a.indices)
+        .buffer(ws.vectors_out.buffer());
+    session.enqueue(kernel, n);
+    download_vectors(queue, ws.vectors_out, directions_out);
+}
+
+}  // namespace lidar_refine::opencl

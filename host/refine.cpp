@@ -1,0 +1,192 @@
+// The public stage functions of SPEC sections 0-2: validate once, build the stage's neighbour
+// lists once, run the iteration loop over double buffers, call the backend once per pass.
+
+#include "lidar_refine/refine.hpp"
+
+#include <string>
+
+#include "lidar_refine/error.hpp"
+#include "stage_lists.hpp"
+
+namespace lidar_refine {
+namespace {
+
+void require_resolved(const std::string& field, double value) {
+    if (!(value > 0.0)) {
+        throw InvalidParameter("params: " + field + " = " + std::to_string(value) +
+                               " must be resolved to metres (RefineParams::resolve)");
+    }
+}
+
+void require_normals(const PointCloud& cloud, const std::string& stage) {
+    if (cloud.normals.size() != cloud.size()) {
+        throw InputError(stage + ": the cloud needs one normal per point (has " +
+                         std::to_string(cloud.normals.size()) + " for " +
+                         std::to_string(cloud.size()) + " points)");
+    }
+}
+
+void require_boundary_labels(const PointCloud& cloud, const std::string& stage) {
+    if (cloud.labels.size() != cloud.size() || cloud.roof_blocks.size() != cloud.size()) {
+        throw InputError(stage + ": the cloud needs labels and roof blocks (detect_boundary, "
+                         "compute_roof_blocks) for its " + std::to_string(cloud.size()) +
+                         " points");
+    }
+}
+
+std::vector<std::uint8_t> boundary_flags(const PointCloud& cloud) {
+    std::vector<std::uint8_t> flags(cloud.size(), 0);
+    for (std::size_t i = 0; i < cloud.size(); ++i) flags[i] = is_boundary(cloud.labels[i]) ? 1 : 0;
+    return flags;
+}
+
+std::size_t count_changed(const std::vector<Eigen::Vector3d>& a,
+                          const std::vector<Eigen::Vector3d>& b) {
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) changed += a[i] != b[i] ? 1 : 0;
+    return changed;
+}
+
+}  // namespace
+
+void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend) {
+    params.validate();
+    require_resolved("normals.radius", params.radius);
+    const NeighbourLists lists = radius_or_knn_lists(cloud.positions, params.radius,
+                                                     static_cast<std::size_t>(params.k));
+    std::vector<Eigen::Vector3d> normals;
+    backend.estimate_normals(cloud.positions, lists, normals);
+    cloud.normals = std::move(normals);
+}
+
+BoundaryDetection detect_boundary(PointCloud& cloud, const BoundaryParams& params,
+                                  Backend& backend) {
+    params.validate();
+    require_resolved("boundary.radius", params.radius);
+    require_resolved("boundary.height_tolerance", params.height_tolerance);
+    require_resolved("boundary.max_radius", params.max_radius);
+    require_normals(cloud, "detect_boundary");
+    // Twice the minimum leaves room for candidates the height filter drops.
+    const NeighbourLists lists =
+        radius_or_knn_lists(cloud.positions, params.radius,
+                            2 * static_cast<std::size_t>(params.min_neighbours), params.max_radius);
+    BoundaryDetection detection;
+    backend.detect_boundary(cloud.positions, cloud.normals, lists, params, detection);
+    cloud.labels.resize(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        cloud.labels[i] = detection.flags[i] != 0 ? PointLabel::kBoundary : PointLabel::kInterior;
+    }
+    return detection;
+}
+
+void smooth_normals(PointCloud& cloud, const NormalSmoothingParams& params, Backend& backend) {
+    params.validate();
+    require_resolved("normal_smoothing.radius", params.radius);
+    require_resolved("normal_smoothing.sigma_f", params.sigma_f);
+    require_normals(cloud, "smooth_normals");
+    if (params.iterations == 0 || cloud.empty()) return;
+    const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
+    std::vector<Eigen::Vector3d> next;
+    for (int it = 0; it < params.iterations; ++it) {
+        backend.smooth_normals(cloud.positions, cloud.normals, lists, params, next);
+        cloud.normals.swap(next);
+    }
+}
+
+std::size_t smooth_positions(PointCloud& cloud, const PositionSmoothingParams& params,
+                             Backend& backend) {
+    params.validate();
+    require_resolved("position_smoothing.radius", params.radius);
+    require_resolved("position_smoothing.sigma_f", params.sigma_f);
+    require_normals(cloud, "smooth_positions");
+    if (params.iterations == 0 || cloud.empty()) return 0;
+    const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
+    const std::vector<Eigen::Vector3d> start = cloud.positions;
+    std::vector<Eigen::Vector3d> next;
+    for (int it = 0; it < params.iterations; ++it) {
+        backend.smooth_positions(cloud.positions, cloud.normals, lists, params, next);
+        cloud.positions.swap(next);
+    }
+    return count_changed(start, cloud.positions);
+}
+
+std::vector<Eigen::Vector3d> estimate_boundary_directions(const PointCloud& cloud,
+                                                          const BoundaryDirectionParams& params,
+                                                          Backend& backend) {
+    params.validate();
+    require_boundary_labels(cloud, "estimate_boundary_directions");
+    const BoundaryLists lists = build_boundary_lists(cloud.positions, boundary_flags(cloud),
+                                                     cloud.roof_blocks,
+                                                     static_cast<std::size_t>(params.k), 0.0);
+    std::vector<Eigen::Vector3d> directions;
+    backend.estimate_boundary_directions(cloud.positions, lists.block_knn, directions);
+    return directions;
+}
+
+void smooth_boundary_directions(const PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
+                                const BoundaryDirectionSmoothingParams& params, Backend& backend) {
+    params.validate();
+    require_resolved("boundary_direction_smoothing.radius", params.radius);
+    require_resolved("boundary_direction_smoothing.sigma_f", params.sigma_f);
+    require_boundary_labels(cloud, "smooth_boundary_directions");
+    if (directions.size() != cloud.size()) {
+        throw InputError("smooth_boundary_directions: " + std::to_string(directions.size()) +
+                         " directions for " + std::to_string(cloud.size()) + " points");
+    }
+    if (params.iterations == 0 || cloud.empty()) return;
+    const BoundaryLists lists = build_boundary_lists(cloud.positions, boundary_flags(cloud),
+                                                     cloud.roof_blocks, 0, params.radius);
+    std::vector<Eigen::Vector3d> next;
+    for (int it = 0; it < params.iterations; ++it) {
+        backend.smooth_boundary_directions(cloud.positions, directions, lists.xy_radius,
+                                           lists.block_xy_radius, params, next);
+        directions.swap(next);
+    }
+}
+
+BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
+                                                  const std::vector<Eigen::Vector3d>& directions,
+                                                  const BoundaryPositionSmoothingParams& params,
+                                                  const InteriorFollowParams& follow,
+                                                  Backend& backend) {
+    params.validate();
+    follow.validate();
+    require_resolved("boundary_position_smoothing.radius", params.radius);
+    require_resolved("boundary_position_smoothing.sigma_f", params.sigma_f);
+    if (follow.enabled) require_resolved("interior_follow.radius", follow.radius);
+    require_boundary_labels(cloud, "smooth_boundary_positions");
+    require_normals(cloud, "smooth_boundary_positions");
+    if (directions.size() != cloud.size()) {
+        throw InputError("smooth_boundary_positions: " + std::to_string(directions.size()) +
+                         " directions for " + std::to_string(cloud.size()) + " points");
+    }
+    BoundarySmoothingCounts counts;
+    if (params.iterations == 0 || cloud.empty()) return counts;
+    const std::vector<std::uint8_t> flags = boundary_flags(cloud);
+    const BoundaryLists lists =
+        build_boundary_lists(cloud.positions, flags, cloud.roof_blocks, 0, params.radius);
+    const NeighbourLists follow_lists =
+        follow.enabled ? interior_to_boundary_lists(cloud.positions, flags, follow.radius)
+                       : NeighbourLists{};
+    const std::vector<Eigen::Vector3d> start = cloud.positions;
+    std::vector<std::uint8_t> followed_any(cloud.size(), 0), followed;
+    std::vector<Eigen::Vector3d> moved, next;
+    for (int it = 0; it < params.iterations; ++it) {
+        backend.smooth_boundary_positions(cloud.positions, cloud.normals, directions,
+                                          lists.xy_radius, lists.block_xy_radius, params, moved);
+        if (follow.enabled) {
+            backend.follow_interior(cloud.positions, moved, follow_lists, next, followed);
+            for (std::size_t i = 0; i < followed.size(); ++i) followed_any[i] |= followed[i];
+            cloud.positions.swap(next);
+        } else {
+            cloud.positions.swap(moved);
+        }
+    }
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (flags[i] != 0 && cloud.positions[i] != start[i]) ++counts.boundary_moved;
+        counts.interior_followed += followed_any[i];
+    }
+    return counts;
+}
+
+}  // namespace lidar_refine

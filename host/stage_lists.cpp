@@ -1,0 +1,160 @@
+#include "stage_lists.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/parallel.hpp"
+
+namespace lidar_refine {
+namespace {
+
+std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& positions,
+                                    const std::vector<std::uint32_t>& members) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(members.size());
+    for (const std::uint32_t m : members) out.push_back(positions[m]);
+    return out;
+}
+
+std::vector<std::uint32_t> boundary_members(const std::vector<std::uint8_t>& boundary) {
+    std::vector<std::uint32_t> members;
+    for (std::size_t i = 0; i < boundary.size(); ++i) {
+        if (boundary[i] != 0) members.push_back(static_cast<std::uint32_t>(i));
+    }
+    return members;
+}
+
+}  // namespace
+
+NeighbourLists build_rows(std::size_t count,
+                          const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row) {
+    if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+        throw InputError("refine: too many points for int32 neighbour lists (" +
+                         std::to_string(count) + ")");
+    }
+    // Fixed chunking, independent of the thread count, concatenated in order.
+    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(count / 1024 + 1, 64));
+    std::vector<std::vector<std::int32_t>> chunk_indices(chunks);
+    std::vector<std::size_t> counts(count, 0);
+    parallel_for_chunks(chunks, [&](std::size_t c0, std::size_t c1) {
+        std::vector<std::int32_t> found;
+        for (std::size_t c = c0; c < c1; ++c) {
+            for (std::size_t i = count * c / chunks; i < count * (c + 1) / chunks; ++i) {
+                found.clear();
+                row(i, found);
+                counts[i] = found.size();
+                chunk_indices[c].insert(chunk_indices[c].end(), found.begin(), found.end());
+            }
+        }
+    });
+    NeighbourLists lists;
+    lists.offsets.assign(count + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        total += counts[i];
+        if (total > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+            throw InputError("refine: neighbour lists exceed the int32 index range");
+        }
+        lists.offsets[i + 1] = static_cast<std::int32_t>(total);
+    }
+    lists.indices.reserve(total);
+    for (const auto& part : chunk_indices) {
+        lists.indices.insert(lists.indices.end(), part.begin(), part.end());
+    }
+    return lists;
+}
+
+NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions, double radius,
+                                   std::size_t k, double knn_max_radius) {
+    const double max_sq = knn_max_radius * knn_max_radius;
+    const PointIndex index(positions, SearchSpace::k3d);
+    return build_rows(positions.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
+        thread_local std::vector<Neighbour> within, nearest;
+        index.radius_search(positions[i], radius, within);
+        index.knn_search(positions[i], k + 1, nearest);
+        while (!nearest.empty() && nearest.back().distance_sq > max_sq) nearest.pop_back();
+        const auto& longer = within.size() >= nearest.size() ? within : nearest;
+        std::size_t kept = 0;
+        for (const Neighbour& nb : longer) {
+            if (nb.index == i) continue;
+            // The knn list asked for one extra to make room for the point itself.
+            if (&longer == &nearest && kept == k) break;
+            row.push_back(static_cast<std::int32_t>(nb.index));
+            ++kept;
+        }
+    });
+}
+
+NeighbourLists radius_lists_with_self(const std::vector<Eigen::Vector3d>& positions,
+                                      double radius) {
+    const PointIndex index(positions, SearchSpace::k3d);
+    return build_radius_lists(index, radius, SelfPolicy::kInclude);
+}
+
+BoundaryLists build_boundary_lists(const std::vector<Eigen::Vector3d>& positions,
+                                   const std::vector<std::uint8_t>& boundary,
+                                   const std::vector<std::int32_t>& blocks, std::size_t knn_k,
+                                   double radius) {
+    const std::size_t n = positions.size();
+    const std::vector<std::uint32_t> members = boundary_members(boundary);
+    BoundaryLists lists;
+    auto block_of = [&](std::size_t i) { return blocks.empty() ? 0 : blocks[i]; };
+
+    if (knn_k > 0) {
+        // One tree per roof block over its boundary points, so N^Bs_k never runs short because
+        // another block's points are nearer.
+        std::map<std::int32_t, std::vector<std::uint32_t>> per_block;
+        for (const std::uint32_t m : members) per_block[block_of(m)].push_back(m);
+        std::map<std::int32_t, PointIndex> trees;
+        for (const auto& [block, ids] : per_block) {
+            trees.emplace(block, PointIndex(gather(positions, ids), SearchSpace::k3d));
+        }
+        lists.block_knn = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
+            if (boundary[i] == 0) return;
+            thread_local std::vector<Neighbour> found;
+            const auto& ids = per_block.at(block_of(i));
+            trees.at(block_of(i)).knn_search(positions[i], knn_k + 1, found);
+            bool has_self = false;
+            for (const Neighbour& nb : found) has_self |= ids[nb.index] == i;
+            // Duplicates of b may crowd b itself out of its k+1 nearest: put b first.
+            row.push_back(static_cast<std::int32_t>(i));
+            for (const Neighbour& nb : found) {
+                if (ids[nb.index] == i) continue;
+                if (!has_self && row.size() == knn_k + 1) break;
+                row.push_back(static_cast<std::int32_t>(ids[nb.index]));
+            }
+        });
+    }
+    if (radius > 0.0) {
+        const PointIndex xy_index(gather(positions, members), SearchSpace::kXy);
+        lists.xy_radius = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
+            if (boundary[i] == 0) return;
+            thread_local std::vector<Neighbour> found;
+            xy_index.radius_search(positions[i], radius, found);
+            for (const Neighbour& nb : found) row.push_back(static_cast<std::int32_t>(members[nb.index]));
+        });
+        lists.block_xy_radius = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
+            for (const std::int32_t* j = lists.xy_radius.begin(i); j != lists.xy_radius.end(i); ++j) {
+                if (block_of(static_cast<std::size_t>(*j)) == block_of(i)) row.push_back(*j);
+            }
+        });
+    }
+    return lists;
+}
+
+NeighbourLists interior_to_boundary_lists(const std::vector<Eigen::Vector3d>& positions,
+                                          const std::vector<std::uint8_t>& boundary,
+                                          double radius) {
+    const std::vector<std::uint32_t> members = boundary_members(boundary);
+    const PointIndex index(gather(positions, members), SearchSpace::k3d);
+    return build_rows(positions.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
+        if (boundary[i] != 0 || members.empty()) return;
+        thread_local std::vector<Neighbour> found;
+        index.radius_search(positions[i], radius, found);
+        for (const Neighbour& nb : found) row.push_back(static_cast<std::int32_t>(members[nb.index]));
+    });
+}
+
+}  // namespace lidar_refine

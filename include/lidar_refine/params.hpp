@@ -1,0 +1,227 @@
+#pragma once
+/// @file params.hpp
+/// Parameters of every refinement stage: one plain aggregate per stage with the paper's
+/// defaults, each with validate().
+///
+/// Lengths are metres, angles degrees (fields ending in `_deg`). A length of 0 means "derive it
+/// from the point spacing s" the way the paper does (r = beta * s, h = 2 s, gamma = s, ...);
+/// RefineParams::resolve(s) turns every such 0 into metres, and the backends only ever see
+/// resolved values. validate() throws InvalidParameter with a message of the form
+/// `params: boundary.theta_c_deg = 200 is outside (0, 360)`.
+
+#include <cstddef>
+#include <string>
+
+namespace lidar_refine {
+
+/// Point spacing estimate (SPEC D2): s = sqrt(A / N) over the occupied cells of an x-y grid.
+struct SpacingParams {
+    /// Point spacing s, metres. Default 0 = estimate it from the cloud (D2). Valid: 0 or > 0.
+    /// Every derived length scales with it, so a larger value widens every neighbourhood.
+    double spacing = 0.0;
+    /// Width of the occupancy grid cells, in spacings. Default 3. Valid: [1, 20]. Larger cells
+    /// tolerate sparser or more irregular sampling but overstate the area along the outline.
+    double cell_factor = 3.0;
+
+    void validate() const;
+};
+
+/// PCA normal estimation (SPEC D3), used only when the input has no normals.
+struct NormalParams {
+    /// Neighbours besides the point itself, count. Default 16. Valid: [3, 256]. More neighbours
+    /// give smoother normals and rounder ridges.
+    int k = 16;
+    /// Radius, metres; when N_r(p) holds more points than k, all of N_r(p) is used. Default
+    /// 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+
+    void validate() const;
+};
+
+/// Roof blocks (SPEC D4) and boundary detection (SPEC section 1, D5): both share r and h.
+///
+/// Differs from the paper: the literal criterion (largest angular gap of N_r(p) > theta_c)
+/// labels about a quarter of the interior of noisy scan-line data as boundary, so the
+/// neighbourhood holds at least min_neighbours points; docs/decisions.md records the
+/// measurements behind it.
+struct BoundaryParams {
+    /// Radius factor beta: r = beta * s. Default 2 (paper: beta in [1, 2]). Valid: (0, 10].
+    /// Larger values connect sparser roofs and make detection less sensitive to gaps.
+    double beta = 2.0;
+    /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+    /// Height tolerance h, metres: neighbours with |z_i - z_p| > h belong to another roof block.
+    /// Default 0 = 2 s. Valid: 0 or > 0. Larger values merge roof blocks across smaller steps.
+    double height_tolerance = 0.0;
+    /// Angular gap threshold theta_c, degrees. Default 90 (paper: pi/2). Valid: (0, 360).
+    /// Larger values label fewer points as boundary.
+    double theta_c_deg = 90.0;
+    /// Minimum neighbourhood size, count: when N_r(p) holds fewer points (after the h filter),
+    /// the min_neighbours nearest are used instead. Default 24, about twice the expected size of
+    /// N_r at beta = 2, so that on scan-line sampling (across-track spacing 1.7 s) the
+    /// neighbourhood always reaches the next scan line on each side. 0 = the paper's bare
+    /// radius. Valid: [0, 256]. Larger values find fewer false gaps in noisy interiors but
+    /// round the boundary at sharp corners. docs/decisions.md has the measurements.
+    int min_neighbours = 24;
+    /// Farthest a min_neighbours neighbour may be, metres. Default 0 = 2 r. Valid: 0 or > 0.
+    /// Keeps isolated points isolated (D5) instead of reaching for a distant roof.
+    double max_radius = 0.0;
+    /// Optional second test: a point is boundary only if the tangent-plane offset of its
+    /// neighbourhood centroid, relative to the mean projected neighbour distance, also exceeds
+    /// this value (a half-disc gives about 0.64, an even neighbourhood about 0). Dimensionless,
+    /// default 0 = off (measured to add little once min_neighbours is set). Valid: [0, 1].
+    /// Larger values label fewer points.
+    double centroid_offset = 0.0;
+
+    void validate() const;
+    /// theta_c in radians.
+    double theta_c() const;
+};
+
+/// Normal smoothing (SPEC 2.1): bilateral filter of normals over N_r(p).
+struct NormalSmoothingParams {
+    /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+    /// Spatial Gaussian width sigma_f, metres. Default 0 = radius / 2 (paper). Valid: 0 or > 0.
+    /// Larger values average more evenly over the neighbourhood.
+    double sigma_f = 0.0;
+    /// Influence angle sigma_g, degrees. Default 15 (paper). Valid: (0, 90). Larger values let
+    /// normals of neighbouring roof planes blend, rounding ridges.
+    double sigma_g_deg = 15.0;
+    /// Jacobi iterations. Default chosen by measurement (docs/results.md). Valid: [0, 100];
+    /// 0 skips the stage.
+    int iterations = 2;
+
+    void validate() const;
+};
+
+/// Position smoothing (SPEC 2.2): each point moves along its normal towards the bilateral
+/// average of its projections onto the neighbours' tangent planes.
+struct PositionSmoothingParams {
+    /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+    /// Spatial Gaussian width sigma_f, metres. Default 0 = radius / 2. Valid: 0 or > 0.
+    double sigma_f = 0.0;
+    /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90).
+    double sigma_g_deg = 15.0;
+    /// Jacobi iterations. Default chosen by measurement. Valid: [0, 100]; 0 skips the stage.
+    int iterations = 2;
+
+    void validate() const;
+};
+
+/// Boundary direction estimation (SPEC 2.3): principal axis of b and its k nearest same-block
+/// boundary points.
+struct BoundaryDirectionParams {
+    /// Same-block boundary neighbours besides b, count. Default 8 (D7). Valid: [1, 256]. More
+    /// neighbours give straighter directions and rounder corners.
+    int k = 8;
+
+    void validate() const;
+};
+
+/// Boundary direction smoothing (SPEC 2.4): x-y part over N^B_r(b), z part over N^Bs_r(b).
+struct BoundaryDirectionSmoothingParams {
+    /// Neighbourhood radius r (x-y distance), metres. Default 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+    /// Spatial Gaussian width sigma_f, metres. Default 0 = radius / 2. Valid: 0 or > 0.
+    double sigma_f = 0.0;
+    /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90). Larger values smooth
+    /// directions across corners.
+    double sigma_g_deg = 15.0;
+    /// Jacobi iterations. Default chosen by measurement. Valid: [0, 100]; 0 skips the stage.
+    int iterations = 2;
+
+    void validate() const;
+};
+
+/// Boundary position smoothing (SPEC 2.5): b moves in its tangent plane, perpendicular to d_b,
+/// towards the bilateral average of its projections onto the neighbours' boundary lines.
+struct BoundaryPositionSmoothingParams {
+    /// Neighbourhood radius r (x-y distance), metres. Default 0 = beta * s. Valid: 0 or > 0.
+    double radius = 0.0;
+    /// Spatial Gaussian width sigma_f, metres. Default 0 = radius / 2. Valid: 0 or > 0.
+    double sigma_f = 0.0;
+    /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90).
+    double sigma_g_deg = 15.0;
+    /// Jacobi iterations, each followed by the interior follow-up. Default chosen by
+    /// measurement. Valid: [0, 100]; 0 skips the stage.
+    int iterations = 2;
+
+    void validate() const;
+};
+
+/// Interior follow-up (SPEC 2.6, D8): interior points in the way of a moved boundary point move
+/// with it, so none is left outside the boundary.
+struct InteriorFollowParams {
+    /// Whether the follow-up runs after each boundary position iteration. Default true.
+    bool enabled = true;
+    /// Search radius for boundary points that may push an interior point, metres. Default
+    /// 0 = beta * s. Valid: 0 or > 0. A boundary move longer than this pushes only the interior
+    /// points within it.
+    double radius = 0.0;
+
+    void validate() const;
+};
+
+/// Interior and boundary gap filling (SPEC 3.1, 3.2).
+struct UpsamplingParams {
+    /// Target spacing gamma, metres. Default 0 = s. Valid: 0 or > 0. Smaller values insert more
+    /// points.
+    double gamma = 0.0;
+    /// Search radius for end points gamma_max, metres. Default 0 = 2 * gamma. Valid: 0 or
+    /// > gamma. Larger values bridge wider holes.
+    double gamma_max = 0.0;
+    /// Gap angle threshold theta_c, degrees. Default 90. Valid: (0, 360).
+    double theta_c_deg = 90.0;
+    /// Minimum angle between an end point and the gap's sides theta_min, degrees. Default 22.5
+    /// (paper: pi/8). Valid: (0, 90). Larger values accept fewer end points.
+    double theta_min_deg = 22.5;
+    /// Influence angle sigma_g of the bilateral projector, degrees. Default 15. Valid: (0, 90).
+    double sigma_g_deg = 15.0;
+    /// Insertions per point at most (D10). Default 32. Valid: [1, 1024].
+    int max_insertions_per_point = 32;
+
+    void validate() const;
+};
+
+/// Feature enhancing (SPEC 3.3): denser filling near ridges and boundaries.
+struct FeatureEnhanceParams {
+    /// Whether feature enhancing runs after gap filling. Default true.
+    bool enabled = true;
+    /// Feature radius gamma_e, metres. Default 0 = gamma / 2. Valid: 0 or in (0, gamma).
+    /// Smaller values insert more points near features.
+    double gamma_enhance = 0.0;
+
+    void validate() const;
+};
+
+/// Every stage's parameters. The CLI fills it from its option table; library users set fields
+/// directly. `beta` of `boundary` also derives the radius of every smoothing stage.
+struct RefineParams {
+    SpacingParams spacing;
+    NormalParams normals;
+    BoundaryParams boundary;
+    NormalSmoothingParams normal_smoothing;
+    PositionSmoothingParams position_smoothing;
+    BoundaryDirectionParams boundary_direction;
+    BoundaryDirectionSmoothingParams boundary_direction_smoothing;
+    BoundaryPositionSmoothingParams boundary_position_smoothing;
+    InteriorFollowParams interior_follow;
+    UpsamplingParams upsampling;
+    FeatureEnhanceParams enhance;
+
+    /// Validates every stage; throws InvalidParameter naming the first bad field and value.
+    void validate() const;
+
+    /// A copy with every derived length (0) set from the spacing `s` (metres, > 0): radii =
+    /// beta * s, h = 2 s, sigma_f = radius / 2, gamma = s, gamma_max = 2 gamma, gamma_e =
+    /// gamma / 2; `spacing.spacing` becomes s. Throws InvalidParameter when s is not positive
+    /// and finite or a resolved value is out of range (e.g. gamma_max <= gamma).
+    RefineParams resolve(double s) const;
+};
+
+/// Converts degrees to radians.
+double degrees_to_radians(double degrees);
+
+}  // namespace lidar_refine

@@ -1,0 +1,57 @@
+/* normals: PCA normal of every point (SPEC D3).
+ *
+ * Point i's neighbourhood is i itself and CSR row i (which excludes i). The covariance of the
+ * neighbourhood about its centroid is diagonalised in-kernel (eigen3.clh); the normal is the
+ * unit eigenvector of the smallest eigenvalue, oriented n_z >= 0, and a horizontal normal gets
+ * its first non-zero x-y component positive. Degenerate neighbourhoods: a single location gives
+ * (0, 0, 1); collinear points (middle eigenvalue <= kLineRatio * largest, the float resolution
+ * of the covariance) give the unit vector perpendicular to the line closest to +z.
+ *
+ * NDRange: 1D, one work-item per point; global size >= count, extra work-items return.
+ * Buffers (stride >= count, see common.clh):
+ *   positions  float[6 * stride]  hi/lo position field, metres, local frame
+ *   offsets    int[count + 1]     CSR row starts into indices
+ *   indices    int[offsets[count]] neighbour ids
+ *   normals    float[3 * stride]  output unit normals
+ */
+#include "eigen3.clh"
+
+#define kLineRatio 1e-6f
+
+/* The unit vector perpendicular to direction d closest to +z (+x when d is vertical). */
+float3 perpendicular_towards_up(float3 d) {
+    float3 n = (float3)(0.0f, 0.0f, 1.0f) - d.z * d;
+    if (sqrt(lr_dot3(n, n)) < 1e-4f) n = (float3)(1.0f, 0.0f, 0.0f) - d.x * d;
+    return lr_normalise3_or_zero(n);
+}
+
+float3 orient_up(float3 n) {
+    const bool flip = n.z < 0.0f || (n.z == 0.0f && (n.x < 0.0f || (n.x == 0.0f && n.y < 0.0f)));
+    return flip ? -n : n;
+}
+
+__kernel void normals(__global const float* positions, const int stride, const int count,
+                      __global const int* offsets, __global const int* indices,
+                      __global float* normals_out) {
+    const int i = (int)get_global_id(0);
+    if (i >= count) return;
+    const int begin = offsets[i];
+    const int end = offsets[i + 1];
+    float a[9];
+    lr_row_covariance(positions, stride, i, indices, begin, end, true, a);
+
+    float v[9];
+    lr_eigen_symmetric3(a, v);
+    int order[3];
+    lr_eigen_order(a, order);
+    const int smallest = order[0], middle = order[1], largest = order[2];
+    float3 n;
+    if (!(a[4 * largest] > 1e-30f)) {
+        n = (float3)(0.0f, 0.0f, 1.0f);
+    } else if (a[4 * middle] <= kLineRatio * a[4 * largest]) {
+        n = perpendicular_towards_up(lr_normalise3_or_zero(lr_eigen_vector(v, largest)));
+    } else {
+        n = orient_up(lr_normalise3_or_zero(lr_eigen_vector(v, smallest)));
+    }
+    lr_store3(normals_out, stride, i, n);
+}
