@@ -15,8 +15,8 @@ namespace {
 
 constexpr std::uint8_t kClassGround = 2;
 constexpr std::uint8_t kClassBuilding = 6;
-constexpr double kOutsideTolerance = 1e-9;       // metres
-constexpr double kMaxCoverageSamples = 4e6;      // keeps coverage of large tiles affordable
+constexpr double kOutsideTolerance = 1e-9;   // metres
+constexpr double kMaxCoverageSamples = 4e6;  // keeps coverage of large tiles affordable
 
 struct MeanStd {
     double mean = 0.0;
@@ -58,8 +58,8 @@ std::vector<std::size_t> roof_points(const PointCloud& cloud) {
     return out;
 }
 
-double uncovered_fraction(const SceneTruth& truth, const PointCloud& cloud,
-                          const PointIndex& index, double spacing) {
+double uncovered_fraction(const SceneTruth& truth, const PointCloud& cloud, const PointIndex& index,
+                          double spacing) {
     // Step spacing / 4, coarsened on tiles so large that the samples would not fit.
     double step = 0.25 * spacing;
     const double coarse_count = static_cast<double>(truth.sample_surface(spacing).size());
@@ -140,9 +140,8 @@ SceneMetrics evaluate_scene(const SceneTruth& truth, const PointCloud& cloud, do
 
     const auto outside = map_parallel(roof.size(), [&](std::size_t k) {
         const Eigen::Vector3d w = cloud.world(roof[k]);
-        return !truth.inside_footprint(w) && truth.distance_to_outline(w) > kOutsideTolerance
-                   ? 1.0
-                   : 0.0;
+        return !truth.inside_footprint(w) && truth.distance_to_outline(w) > kOutsideTolerance ? 1.0
+                                                                                              : 0.0;
     });
     double outside_count = 0.0;
     for (const double v : outside) outside_count += v;

@@ -60,8 +60,8 @@ double lifted_segment_distance(const Plane& plane, const Eigen::Vector2d& a,
 double lifted_arc_distance(const Plane& plane, const Circle& circle, double t0, double t1,
                            const Eigen::Vector3d& q) {
     const auto dist_sq = [&](double t) {
-        const Eigen::Vector2d p = circle.centre + circle.radius * Eigen::Vector2d(std::cos(t),
-                                                                                  std::sin(t));
+        const Eigen::Vector2d p =
+            circle.centre + circle.radius * Eigen::Vector2d(std::cos(t), std::sin(t));
         return (plane.lift(p) - q).squaredNorm();
     };
     constexpr int kSamples = 64;
@@ -142,18 +142,17 @@ double face_hole_distance(const Face& face, const std::vector<Circle>& holes,
         for (std::size_t k = 0; k + 1 < angles.size(); ++k) {
             const double mid_angle = 0.5 * (angles[k] + angles[k + 1]);
             const Eigen::Vector2d mid =
-                hole.centre + hole.radius * Eigen::Vector2d(std::cos(mid_angle),
-                                                            std::sin(mid_angle));
+                hole.centre +
+                hole.radius * Eigen::Vector2d(std::cos(mid_angle), std::sin(mid_angle));
             if (!polygon_contains(face.polygon, mid) || in_other_hole(holes, h, mid)) continue;
-            best = std::min(best,
-                            lifted_arc_distance(face.plane, hole, angles[k], angles[k + 1], q));
+            best =
+                std::min(best, lifted_arc_distance(face.plane, hole, angles[k], angles[k + 1], q));
         }
     }
     return best;
 }
 
-double face_distance(const Face& face, const std::vector<Circle>& holes,
-                     const Eigen::Vector3d& q) {
+double face_distance(const Face& face, const std::vector<Circle>& holes, const Eigen::Vector3d& q) {
     const Eigen::Vector3d n = face.plane.normal();
     const double signed_distance = n.dot(q - face.plane.anchor);
     const Eigen::Vector3d foot = q - signed_distance * n;
@@ -273,8 +272,7 @@ double roof_outline_distance(const Roof& roof, const Eigen::Vector2d& p) {
     return best;
 }
 
-double roof_surface_distance(const Roof& roof, const Eigen::Vector3d& q,
-                             Eigen::Vector3d* normal) {
+double roof_surface_distance(const Roof& roof, const Eigen::Vector3d& q, Eigen::Vector3d* normal) {
     double best = kInfinity;
     for (const auto& face : roof.faces) {
         const double d = face_distance(face, roof.holes, q);

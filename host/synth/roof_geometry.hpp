@@ -61,8 +61,7 @@ double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 bool polygon_contains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 /// x-y distance from `p` to the nearest edge of a closed polygon.
-double polygon_edge_distance(const std::vector<Eigen::Vector2d>& polygon,
-                             const Eigen::Vector2d& p);
+double polygon_edge_distance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 /// Area of a simple polygon (positive when counter-clockwise), m^2.
 double polygon_signed_area(const std::vector<Eigen::Vector2d>& polygon);

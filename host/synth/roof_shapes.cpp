@@ -98,13 +98,9 @@ Roof make_hip_roof(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double 
 Roof make_l_roof(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen::Vector2d& cut,
                  double z) {
     const Eigen::Vector2d inner = hi - cut;
-    return make_flat_roof({lo,
-                           {hi.x(), lo.y()},
-                           {hi.x(), inner.y()},
-                           inner,
-                           {inner.x(), hi.y()},
-                           {lo.x(), hi.y()}},
-                          z);
+    return make_flat_roof(
+        {lo, {hi.x(), lo.y()}, {hi.x(), inner.y()}, inner, {inner.x(), hi.y()}, {lo.x(), hi.y()}},
+        z);
 }
 
 double roof_top(const Roof& roof) {

@@ -64,10 +64,10 @@ std::vector<Eigen::Vector2d> sample_scanlines(const Eigen::Vector2d& lo, const E
     std::vector<Eigen::Vector2d> out;
     for (double line_v = v_min + 0.5 * across; line_v <= v_max; line_v += across) {
         // Clip the line p(t) = t u + line_v v to the rectangle (u.x, u.y > 0).
-        const double t_lo = std::max((lo.x() - line_v * v.x()) / u.x(),
-                                     (lo.y() - line_v * v.y()) / u.y());
-        const double t_hi = std::min((hi.x() - line_v * v.x()) / u.x(),
-                                     (hi.y() - line_v * v.y()) / u.y());
+        const double t_lo =
+            std::max((lo.x() - line_v * v.x()) / u.x(), (lo.y() - line_v * v.y()) / u.y());
+        const double t_hi =
+            std::min((hi.x() - line_v * v.x()) / u.x(), (hi.y() - line_v * v.y()) / u.y());
         const double phase = u_min + rng.uniform(0.0, along);
         if (t_hi < t_lo) continue;
         const double j0 = std::ceil((t_lo - phase) / along);
@@ -167,8 +167,8 @@ std::vector<Eigen::Vector2d> sample_rectangle_graded(const Eigen::Vector2d& lo,
     const double stretch = columns.size() > 1 ? size.x() / (columns.back() - lo.x()) : 1.0;
     std::vector<Eigen::Vector2d> out;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-        const double x = c + 1 == columns.size() && c > 0 ? hi.x()
-                                                          : lo.x() + (columns[c] - lo.x()) * stretch;
+        const double x =
+            c + 1 == columns.size() && c > 0 ? hi.x() : lo.x() + (columns[c] - lo.x()) * stretch;
         const double h = local_spacing(x);
         const std::size_t ny = intervals(size.y(), h);
         const double step_y = ny ? size.y() / static_cast<double>(ny) : 0.0;
@@ -218,8 +218,8 @@ void cut_random_holes(std::vector<Roof>& roofs, int count, double spacing, Rng& 
             // Roofs are drawn by area, so holes spread evenly over the footprint.
             const double pick = rng.uniform(0.0, total);
             const auto it = std::upper_bound(cumulative_area.begin(), cumulative_area.end(), pick);
-            Roof& roof = roofs[std::min<std::size_t>(it - cumulative_area.begin(),
-                                                     roofs.size() - 1)];
+            Roof& roof =
+                roofs[std::min<std::size_t>(it - cumulative_area.begin(), roofs.size() - 1)];
             const double radius = rng.uniform(spacing, 3.0 * spacing);
             const Eigen::Vector2d lo = roof.lo();
             const Eigen::Vector2d hi = roof.hi();
@@ -228,9 +228,10 @@ void cut_random_holes(std::vector<Roof>& roofs, int count, double spacing, Rng& 
                 polygon_edge_distance(roof.outline, centre) < radius + spacing) {
                 continue;
             }
-            const bool clear = std::all_of(roof.holes.begin(), roof.holes.end(), [&](const auto& h) {
-                return (h.centre - centre).norm() >= h.radius + radius + spacing;
-            });
+            const bool clear =
+                std::all_of(roof.holes.begin(), roof.holes.end(), [&](const auto& h) {
+                    return (h.centre - centre).norm() >= h.radius + radius + spacing;
+                });
             if (!clear) continue;
             roof.holes.push_back(Circle{centre, radius});
             done = true;

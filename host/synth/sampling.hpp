@@ -15,16 +15,16 @@ namespace lidar_refine::synth {
 /// Deterministic random source. std::mt19937_64's output is fixed by the C++ standard, but the
 /// standard distributions are not, so every distribution here is written out.
 class Rng {
-public:
+  public:
     /// Independent streams for one seed (layout, sampling, keep, noise, holes), so that
     /// changing one option does not reshuffle what another draws.
     Rng(std::uint64_t seed, std::uint64_t stream);
-    double uniform();                       ///< [0, 1), 53 random bits
-    double uniform(double lo, double hi);   ///< [lo, hi)
-    std::uint64_t below(std::uint64_t n);   ///< uniform integer in [0, n), n > 0
-    double normal();                        ///< standard normal, Box-Muller
+    double uniform();                      ///< [0, 1), 53 random bits
+    double uniform(double lo, double hi);  ///< [lo, hi)
+    std::uint64_t below(std::uint64_t n);  ///< uniform integer in [0, n), n > 0
+    double normal();                       ///< standard normal, Box-Muller
 
-private:
+  private:
     std::mt19937_64 engine_;
     bool has_spare_ = false;
     double spare_ = 0.0;

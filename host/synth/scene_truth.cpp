@@ -108,8 +108,8 @@ double RoofSceneTruth::nearest(const Eigen::Vector2d& xy, Visit&& visit) const {
         // Unvisited roofs lie wholly outside the square of rings 0..k around the query's
         // cell, so they are at least the query's distance to that square's border away.
         const Eigen::Vector2d square_lo =
-            grid_lo_ + cell_ * Eigen::Vector2d(static_cast<double>(cx - k),
-                                               static_cast<double>(cy - k));
+            grid_lo_ +
+            cell_ * Eigen::Vector2d(static_cast<double>(cx - k), static_cast<double>(cy - k));
         const Eigen::Vector2d square_hi =
             square_lo + Eigen::Vector2d::Constant(cell_ * static_cast<double>(2 * k + 1));
         const double margin = std::min((xy - square_lo).minCoeff(), (square_hi - xy).minCoeff());
@@ -193,9 +193,10 @@ std::vector<Eigen::Vector3d> RoofSceneTruth::sample_surface(double step) const {
             const std::size_t ny = steps_for(hi.y() - lo.y(), step_xy);
             for (std::size_t j = 0; j <= ny; ++j) {
                 for (std::size_t i = 0; i <= nx; ++i) {
-                    const Eigen::Vector2d p(
-                        lo.x() + (hi.x() - lo.x()) * static_cast<double>(i) / static_cast<double>(nx),
-                        lo.y() + (hi.y() - lo.y()) * static_cast<double>(j) / static_cast<double>(ny));
+                    const Eigen::Vector2d p(lo.x() + (hi.x() - lo.x()) * static_cast<double>(i) /
+                                                         static_cast<double>(nx),
+                                            lo.y() + (hi.y() - lo.y()) * static_cast<double>(j) /
+                                                         static_cast<double>(ny));
                     if (polygon_contains(face.polygon, p) && !in_any_hole(roof.holes, p)) {
                         out.push_back(face.plane.lift(p));
                     }
@@ -215,7 +216,8 @@ std::vector<Eigen::Vector3d> RoofSceneTruth::sample_outline(double step) const {
             const Eigen::Vector2d& b = roof.outline[(e + 1) % n];
             const std::size_t steps = steps_for((b - a).norm(), step);
             for (std::size_t i = 0; i < steps; ++i) {
-                const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / static_cast<double>(steps));
+                const Eigen::Vector2d p =
+                    a + (b - a) * (static_cast<double>(i) / static_cast<double>(steps));
                 out.emplace_back(p.x(), p.y(), roof_height(roof, p));
             }
         }

@@ -21,7 +21,7 @@ struct Ground {
 };
 
 class RoofSceneTruth final : public SceneTruth {
-public:
+  public:
     /// Roofs and ground must already be in world coordinates.
     explicit RoofSceneTruth(std::vector<Roof> roofs, std::optional<Ground> ground = {});
 
@@ -41,7 +41,7 @@ public:
     /// 3D bounding box of the roof surfaces: corners lo and hi.
     std::pair<Eigen::Vector3d, Eigen::Vector3d> bounding_box() const;
 
-private:
+  private:
     // Calls visit(roof index) for roofs in order of their bucket's ring around `xy` and stops
     // once every unvisited roof is farther than the best distance found (`visit` returns it).
     template <class Visit>

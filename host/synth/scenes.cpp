@@ -31,7 +31,7 @@ std::string format_number(double v) {
 }
 
 // What a scene is made of: its roofs, whether the noise default is the paper's 1% of the
-// bounding-box diagonal, and whether its density varies across it.
+// bounding-box diagonal ("noise 1%" in the descriptions), and whether its density varies.
 struct SceneRecipe {
     const char* name;
     const char* description;
@@ -61,24 +61,20 @@ std::vector<Roof> nonuniform_plane() {
 const std::vector<SceneRecipe>& recipes() {
     static const std::vector<SceneRecipe> table = {
         {"two-blocks",
-         "flat 16 x 12 m block at 6 m and a 12 x 12 m wedge (30 deg) whose eave at 10 m sits "
-         "right above the block's edge (paper Fig. 3); default noise 1% of the bbox diagonal",
+         "flat block (z 6 m), wedge with its eave (z 10 m) above the block's edge; noise 1%; "
+         "Fig. 3",
          two_blocks, true, false},
-        {"square-hole",
-         "flat 20 x 20 m roof with a central circular hole of radius 5 m (paper Fig. 9, "
-         "Table 1); noise only as given",
+        {"square-hole", "flat 20 x 20 m roof, central circular hole of radius 5 m; Fig. 9, Table 1",
          square_hole, false, false},
         {"wedge",
-         "62 x 62 m wedge (gable, 30 deg, ridge along y), 125 x 125 = 15,625 samples at the "
-         "default density (paper Fig. 10, Table 2); default noise 1% of the bbox diagonal",
+         "62 x 62 m wedge (30 deg), 125 x 125 = 15,625 samples; noise 1%; Fig. 10, Table 2",
          [] {
-             return std::vector<Roof>{synth::make_gable_roof({0.0, 0.0}, {62.0, 62.0}, 10.0,
-                                                             kPitchDegrees, false)};
+             return std::vector<Roof>{
+                 synth::make_gable_roof({0.0, 0.0}, {62.0, 62.0}, 10.0, kPitchDegrees, false)};
          },
          true, false},
         {"nonuniform-plane",
-         "flat 30 x 20 m region with a circular hole of radius 4 m, density growing 4x from "
-         "west to east (paper Fig. 8)",
+         "flat 30 x 20 m region, hole of radius 4 m, density 4x higher east than west; Fig. 8",
          nonuniform_plane, false, true},
         {"gable", "20 x 12 m gable roof, 30 deg, ridge along x at 13.46 m, eaves at 10 m",
          [] {
@@ -86,15 +82,13 @@ const std::vector<SceneRecipe>& recipes() {
                  synth::make_gable_roof({0.0, 0.0}, {20.0, 12.0}, 10.0, kPitchDegrees, true)};
          },
          false, false},
-        {"plane", "flat 20 x 20 m roof at 10 m",
+        {"plane", "flat 20 x 20 m roof at z 10 m",
          [] {
              return std::vector<Roof>{
                  synth::make_flat_roof(synth::rectangle({0.0, 0.0}, {20.0, 20.0}), 10.0)};
          },
          false, false},
-        {"tile",
-         "ground (class 2) and buildings (class 6: flat, gable, hip, L-shape, two-level) on 40 m "
-         "lots, grown to about target_points points (default 100,000)",
+        {"tile", "ground + buildings (flat, gable, hip, L, two-level); ~100,000 points by default",
          nullptr, false, false},
     };
     return table;
@@ -105,7 +99,9 @@ const SceneRecipe& find_recipe(const std::string& name) {
         if (name == recipe.name) return recipe;
     }
     std::string valid;
-    for (const auto& recipe : recipes()) valid += std::string(valid.empty() ? "" : ", ") + recipe.name;
+    for (const auto& recipe : recipes()) {
+        valid += std::string(valid.empty() ? "" : ", ") + recipe.name;
+    }
     throw InvalidParameter("synth: unknown scene '" + name + "' (valid: " + valid + ")");
 }
 
@@ -140,8 +136,8 @@ void SceneOptions::validate() const {
     }
     if (sampling != Sampling::kGrid && sampling != Sampling::kJitter &&
         sampling != Sampling::kRandom && sampling != Sampling::kScanlines) {
-        throw InvalidParameter("synth: sampling " +
-                               std::to_string(static_cast<int>(sampling)) + " is not a mode");
+        throw InvalidParameter("synth: sampling " + std::to_string(static_cast<int>(sampling)) +
+                               " is not a mode");
     }
     if (!std::isfinite(noise_sigma)) {
         throw InvalidParameter("synth: noise_sigma " + format_number(noise_sigma) +

@@ -11,7 +11,7 @@ namespace lidar_refine::synth {
 namespace {
 
 constexpr double kStreetHalfWidth = 6.0;  // metres kept free on each side of a lot
-constexpr double kMinLotDepth = 24.0;   // metres: room for a 10 m building and streets
+constexpr double kMinLotDepth = 24.0;     // metres: room for a 10 m building and streets
 constexpr double kCoordinateStep = 0.5;   // building corners on a 0.5 m raster
 constexpr std::uint8_t kClassGround = 2;
 constexpr std::uint8_t kClassBuilding = 6;

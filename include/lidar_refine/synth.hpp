@@ -16,10 +16,13 @@ namespace lidar_refine {
 
 /// How sample positions are laid out in x-y (s = nominal spacing = 1 / sqrt(density)).
 enum class Sampling {
-    kGrid,    ///< square lattice through each roof's bounding-box corners (step adjusted to fit,
-              ///< so straight edges carry samples)
-    kJitter,  ///< that lattice, each sample moved uniformly within its s x s cell
-    kRandom,  ///< uniform random, as many samples as the lattice has
+    /// square lattice through the corners of each roof's bounding box (of the whole tile for
+    /// the tile), its step adjusted to fit, so that straight edges carry samples
+    kGrid,
+    /// that lattice, each sample moved uniformly within its cell
+    kJitter,
+    /// uniform random, as many samples as the lattice has
+    kRandom,
     /// aerial pattern: lines 7 degrees off the x axis, sqrt(3) s apart, samples s / sqrt(3)
     /// apart along each line (random phase per line); density stays 1 / s^2
     kScanlines,
@@ -54,7 +57,7 @@ struct SceneOptions {
 /// faces over x-y polygons minus circular holes; the outline is every roof's outer polygon and
 /// hole circles (a ridge is not an outline; edges shared by two blocks are).
 class SceneTruth {
-public:
+  public:
     virtual ~SceneTruth() = default;
     /// Distance from a world point to the nearest true roof surface (closed faces, borders
     /// included), metres.
@@ -111,8 +114,8 @@ struct SceneMetrics {
     double spacing_cv = 0.0;
     /// Fraction of points outside the true footprint by more than 1e-9 m in x-y.
     double outside_fraction = 0.0;
-    std::size_t ground_count = 0;     ///< points of class 2 (ground), scored against the ground
-    double ground_mean = 0.0;         ///< mean distance of ground points to the true ground
+    std::size_t ground_count = 0;  ///< points of class 2 (ground), scored against the ground
+    double ground_mean = 0.0;      ///< mean distance of ground points to the true ground
     double ground_stddev = 0.0;
 };
 
