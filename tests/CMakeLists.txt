@@ -47,7 +47,16 @@ set(LIDAR_REFINE_TEST_LABELS
     "cli_test=cli"
     "opencl_infrastructure_test=opencl"
     "opencl_equivalence_test=opencl,equivalence"
-    "opencl_determinism_test=opencl")
+    "opencl_determinism_test=opencl"
+    "spacing_test=reference"
+    "normals_test=reference"
+    "roof_blocks_test=reference"
+    "boundary_test=reference"
+    "normal_smoothing_test=reference"
+    "position_smoothing_test=reference"
+    "boundary_smoothing_test=reference"
+    "invariance_test=reference"
+    "edge_cases_test=reference")
 file(GLOB LIDAR_REFINE_TEST_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(file IN LISTS LIDAR_REFINE_TEST_FILES)
     get_filename_component(name "${file}" NAME_WE)

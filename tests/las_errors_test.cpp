@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <random>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
@@ -130,6 +131,8 @@ TEST(LasErrors, UnusableScale) {
     expect_read_error(bytes, "y scale factor 0 is unusable");
     test::put_f64(bytes, 139, std::numeric_limits<double>::infinity());
     expect_read_error(bytes, "y scale factor inf is unusable");
+    test::put_f64(bytes, 139, 1e300);
+    expect_read_error(bytes, "y scale factor 1e+300 and offset 4000000 overflow the coordinate");
 }
 
 TEST(LasErrors, TruncatedOrMisplacedEvlr) {
@@ -171,6 +174,43 @@ TEST(LasErrors, CoordinateOutsideTheIntegerRangeLeavesNoFile) {
     expect_io_error([&] { write_las(dir.file("out.las"), cloud, {}); },
                     "does not fit a 32-bit integer with scale 0.01 and offset 500000");
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"in.las"});
+}
+
+TEST(LasErrors, CorruptedHeadersGiveIoErrorOrAValidCloud) {
+    // Any byte of the header, VLRs and EVLR headers overwritten at random (fixed seed): the
+    // reader either reads the file or throws IoError; it never crashes or throws anything else.
+    LasFileBuilder builder(4, 7, 40);
+    builder.add_vlr("LASF_Spec", 4, test::extra_bytes_descriptor("h", 5, 0, "u32"));
+    builder.add_vlr("LASF_Projection", 2112, std::vector<std::uint8_t>(30, 'W'));
+    builder.add_random_records(20, 2);
+    builder.add_evlr("fixture", 5, std::vector<std::uint8_t>(40, 9));
+    const auto original = builder.bytes();
+    const std::size_t evlr_header = original.size() - 100;
+    TempDir dir;
+    const std::string path = dir.file("fuzz.las");
+    std::mt19937 rng(12345);
+    int read_ok = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        auto bytes = original;
+        const int edits = std::uniform_int_distribution<int>(1, 4)(rng);
+        for (int e = 0; e < edits; ++e) {
+            std::size_t at = std::uniform_int_distribution<std::size_t>(0, 375 + 2 * 54 + 222)(rng);
+            if (trial % 7 == 0) at = evlr_header + at % 60;
+            bytes[at] = static_cast<std::uint8_t>(rng());
+        }
+        if (trial % 11 == 0)
+            bytes.resize(std::uniform_int_distribution<std::size_t>(0, bytes.size())(rng));
+        test::write_bytes(path, bytes);
+        try {
+            const PointCloud cloud = read_las(path);
+            validate_point_cloud(cloud, "fuzz");
+            ++read_ok;
+        } catch (const IoError&) {
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "trial " << trial << ": unexpected exception " << e.what();
+        }
+    }
+    EXPECT_GT(read_ok, 100);  // many edits hit bytes the reader carries without interpreting
 }
 
 }  // namespace

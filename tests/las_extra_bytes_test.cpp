@@ -9,6 +9,7 @@
 #include <random>
 
 #include "lidar_refine/io.hpp"
+#include "lidar_refine/log.hpp"
 #include "support/las_fixtures.hpp"
 
 namespace lidar_refine {
@@ -169,6 +170,23 @@ TEST(LasExtraBytes, UndescribedBytesAreDescribedBeforeTheToolsFields) {
     for (std::size_t i = 0; i < 30; ++i) {
         ASSERT_EQ(std::memcmp(back.records->record(i), builder.record(i).data(), 33), 0) << i;
     }
+}
+
+TEST(LasExtraBytes, ForeignLabelFieldIsNotTakenForLabels) {
+    LasFileBuilder builder(4, 6, 31);
+    builder.add_vlr("LASF_Spec", 4, extra_bytes_descriptor("label", 1, 0, "someone else's"));
+    builder.add_random_records(5, 4);
+    for (std::size_t i = 0; i < 5; ++i) builder.record(i)[30] = static_cast<std::uint8_t>(i);
+    builder.record(3)[30] = 9;  // not a lidar-refine label
+    TempDir dir;
+    builder.write(dir.file("in.las"));
+    std::vector<std::string> warnings;
+    set_log_sink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+    const PointCloud cloud = read_las(dir.file("in.las"));
+    set_log_sink(nullptr);
+    EXPECT_FALSE(cloud.has_labels());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("field 'label' of point 3 is 9"), std::string::npos);
 }
 
 TEST(LasExtraBytes, LasBefore14GetsNoNewFields) {

@@ -7,8 +7,10 @@ usage: check_las_with_laspy.py CLI_PATH WORK_DIR
    two extra-bytes fields (float64, uint16), a WKT CRS VLR and one EVLR, 2000 points.
 2. `CLI_PATH convert in.las out.las` must carry every attribute of every point, the extra
    bytes and their descriptions, the VLRs and the EVLR unchanged (checked with laspy).
-3. `CLI_PATH synth two-blocks synth.las` must give a file laspy reads, with NormalX/Y/Z
-   (unit length) and label fields.
+3. `CLI_PATH refine in.las refined.las --steps smooth` must keep every attribute of every
+   point but x, y, z, and x, y, z too for the points of classes it did not refine.
+4. `CLI_PATH synth two-blocks synth.las` refined with `--steps smooth` must give a file laspy
+   reads, with NormalX/Y/Z (unit length) and label fields after the input's own.
 
 Prints what it checked; exits 1 on any mismatch (or when laspy or numpy cannot be imported).
 """
@@ -97,7 +99,9 @@ def make_input(path):
 
 def run(cli, *args):
     result = subprocess.run([cli, *args], capture_output=True, text=True)
-    detail = "" if result.returncode == 0 else f" (got {result.returncode}: {result.stderr.strip()})"
+    detail = ""
+    if result.returncode != 0:
+        detail = f" (got {result.returncode}: {result.stderr.strip()})"
     check(result.returncode == 0, f"`lidar-refine {' '.join(args)}` exits 0{detail}")
     return result.returncode == 0
 
@@ -127,7 +131,8 @@ def compare_convert(cli, work):
     check([vlr_key(v) for v in a.header.vlrs] == [vlr_key(v) for v in b.header.vlrs],
           f"{len(a.header.vlrs)} VLRs (extra-bytes descriptions, WKT) equal byte for byte")
     wkt = b.header.vlrs.get("WktCoordinateSystemVlr")
-    check(len(wkt) == 1 and wkt[0].string.rstrip("\0") == WKT, "WKT CRS VLR carries the input's WKT")
+    check(len(wkt) == 1 and wkt[0].string.rstrip("\0") == WKT,
+          "WKT CRS VLR carries the input's WKT")
     check([vlr_key(v) for v in a.evlrs] == [vlr_key(v) for v in b.evlrs] and len(b.evlrs) == 1,
           "EVLR equal byte for byte")
     check(a.header.global_encoding.value == b.header.global_encoding.value,
@@ -136,12 +141,38 @@ def compare_convert(cli, work):
         check(fa.read() == fb.read(), "converted file is byte-identical to laspy's")
 
 
+def compare_refined(cli, work):
+    source, target = os.path.join(work, "in.las"), os.path.join(work, "refined.las")
+    if not run(cli, "refine", source, target, "--steps", "smooth", "--backend", "serial",
+               "--quiet"):
+        return
+    a, b = laspy.read(source), laspy.read(target)
+    check(b.header.point_count == POINTS, f"refine --steps smooth keeps {POINTS} points")
+    for name in a.point_format.dimension_names:
+        if name in ("X", "Y", "Z"):
+            continue
+        check(np.array_equal(np.asarray(a[name]), np.asarray(b[name])),
+              f"refine keeps dimension {name} for every point")
+    untouched = np.asarray(a.classification) != 6
+    for name in ("X", "Y", "Z"):
+        check(np.array_equal(np.asarray(a[name])[untouched], np.asarray(b[name])[untouched]),
+              f"refine keeps {name} of the {int(untouched.sum())} points not in class 6")
+    own = list(a.point_format.extra_dimension_names)
+    added = list(b.point_format.extra_dimension_names)
+    check(added[:len(own)] == own and added[len(own):] == ["NormalX", "NormalY", "NormalZ", "label"],
+          f"refine adds NormalX/Y/Z and label after the input's own fields (fields: {added})")
+
+
 def check_synth(cli, work):
     target = os.path.join(work, "synth.las")
-    if not run(cli, "synth", "two-blocks", target):
+    refined = os.path.join(work, "synth_refined.las")
+    if not run(cli, "synth", "two-blocks", target, "--quiet"):
         return
-    las = laspy.read(target)
-    check(las.header.point_count > 0, f"synth file has {las.header.point_count} points")
+    if not run(cli, "refine", target, refined, "--steps", "smooth", "--backend", "serial",
+               "--quiet"):
+        return
+    las = laspy.read(refined)
+    check(las.header.point_count > 0, f"refined synth file has {las.header.point_count} points")
     names = list(las.point_format.extra_dimension_names)
     check(all(n in names for n in ("NormalX", "NormalY", "NormalZ")),
           f"NormalX/Y/Z extra bytes present (fields: {names})")
@@ -151,10 +182,12 @@ def check_synth(cli, work):
         length = np.linalg.norm(n, axis=1)
         check(np.all(np.abs(length - 1.0) < 1e-5),
               f"normals unit length (|n| in [{length.min():.7f}, {length.max():.7f}])")
+        check(np.all(n[:, 2] >= 0.0), "normals point up (n_z >= 0)")
     check("label" in names, "label extra bytes present")
     if "label" in names:
         labels = np.asarray(las["label"])
         check(labels.min() >= 0 and labels.max() <= 4, "labels in 0..4")
+        check(np.count_nonzero(labels == 1) > 0, "some points are labelled boundary")
 
 
 def main():
@@ -165,6 +198,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     print(f"laspy {laspy.__version__}, numpy {np.__version__}")
     compare_convert(cli, work)
+    compare_refined(cli, work)
     check_synth(cli, work)
     if failures:
         print(f"{len(failures)} check(s) failed", file=sys.stderr)

@@ -131,36 +131,44 @@ void read_extra_fields(const std::string& path, LasSourceFormat& source) {
 }
 
 // NormalX/Y/Z and label are the fields lidar-refine writes; reading them back lets a second
-// run start from the first run's normals and labels.
-void read_tool_fields(const LasSourceFormat& source, const SourceRecords& records,
-                      const std::string& path, PointCloud& cloud) {
-    const std::size_t n = records.count();
-    const ExtraBytesField* nx = find_field(source.extra_fields, "NormalX");
-    const ExtraBytesField* ny = find_field(source.extra_fields, "NormalY");
-    const ExtraBytesField* nz = find_field(source.extra_fields, "NormalZ");
-    if (nx && ny && nz && nx->is_scalar() && ny->is_scalar() && nz->is_scalar()) {
-        std::vector<Eigen::Vector3d> normals(n);
-        bool finite = true;
-        for (std::size_t i = 0; i < n && finite; ++i) {
-            const std::uint8_t* rec = records.record(i);
-            normals[i] = {decode_field(*nx, rec), decode_field(*ny, rec), decode_field(*nz, rec)};
-            finite = normals[i].allFinite();
-        }
-        if (finite) cloud.normals = std::move(normals);
-        if (!finite) log_warning(where(path) + "NormalX/Y/Z hold non-finite values; ignored");
+// run start from the first run's normals and labels. Fields of those names that hold something
+// else are left to the records and reported.
+void read_normals(const LasSourceFormat& source, const SourceRecords& records,
+                  const std::string& path, PointCloud& cloud) {
+    const ExtraBytesField* fields[3] = {find_field(source.extra_fields, "NormalX"),
+                                        find_field(source.extra_fields, "NormalY"),
+                                        find_field(source.extra_fields, "NormalZ")};
+    for (const auto* f : fields) {
+        if (!f || !f->is_scalar()) return;
     }
-    const ExtraBytesField* label = find_field(source.extra_fields, "label");
-    if (label && label->data_type >= 1 && label->data_type <= 8) {
-        std::vector<PointLabel> labels(n);
-        bool valid = true;
-        for (std::size_t i = 0; i < n && valid; ++i) {
-            const double v = decode_field(*label, records.record(i));
-            valid = v >= LR_LABEL_INTERIOR && v <= LR_LABEL_INSERTED_FEATURE && v == std::floor(v);
-            labels[i] = static_cast<PointLabel>(valid ? static_cast<int>(v) : 0);
+    std::vector<Eigen::Vector3d> normals(records.count());
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+        const std::uint8_t* rec = records.record(i);
+        for (int a = 0; a < 3; ++a) normals[i][a] = decode_field(*fields[a], rec);
+        if (!normals[i].allFinite()) {
+            log_warning(where(path) + "NormalX/Y/Z of point " + std::to_string(i) +
+                        " are not finite; the file's normals are ignored");
+            return;
         }
-        if (valid) cloud.labels = std::move(labels);
-        if (!valid) log_warning(where(path) + "field 'label' is not a lidar-refine label; ignored");
     }
+    cloud.normals = std::move(normals);
+}
+
+void read_labels(const LasSourceFormat& source, const SourceRecords& records,
+                 const std::string& path, PointCloud& cloud) {
+    const ExtraBytesField* field = find_field(source.extra_fields, "label");
+    if (!field || field->data_type < 1 || field->data_type > 8) return;  // integer types only
+    std::vector<PointLabel> labels(records.count());
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const double v = decode_field(*field, records.record(i));
+        if (!(v >= LR_LABEL_INTERIOR && v <= LR_LABEL_INSERTED_FEATURE && v == std::floor(v))) {
+            log_warning(where(path) + "field 'label' of point " + std::to_string(i) + " is " +
+                        format_number(v) + ", not a lidar-refine label; labels are ignored");
+            return;
+        }
+        labels[i] = static_cast<PointLabel>(static_cast<int>(v));
+    }
+    cloud.labels = std::move(labels);
 }
 
 PointCloud make_cloud(const LasSourceFormat& source, std::shared_ptr<SourceRecords> records,
@@ -179,7 +187,8 @@ PointCloud make_cloud(const LasSourceFormat& source, std::shared_ptr<SourceRecor
         const std::uint8_t* rec = records->record(i);
         cloud.classification[i] = extended ? rec[16] : static_cast<std::uint8_t>(rec[15] & 0x1F);
     }
-    read_tool_fields(source, *records, path, cloud);
+    read_normals(source, *records, path, cloud);
+    read_labels(source, *records, path, cloud);
     cloud.source_index.resize(n);
     for (std::size_t i = 0; i < n; ++i) cloud.source_index[i] = static_cast<std::uint32_t>(i);
     cloud.records = std::move(records);
@@ -216,44 +225,53 @@ PointCloud read_las(const std::string& path) {
     return make_cloud(*source, std::move(records), path);
 }
 
-void write_las(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
-    validate_point_cloud(cloud, "las: '" + path + "'");
-    LasOutputLayout layout = plan_output(cloud, options, path);
+namespace {
 
+// Where each part of the output lands; the waveform start follows the data it points at.
+LasPlacement place_output(const LasOutputLayout& layout, std::size_t points) {
     LasPlacement placement;
     placement.vlr_count = static_cast<std::uint32_t>(layout.vlrs.size());
     placement.record_length = static_cast<std::uint16_t>(layout.record_length);
     placement.point_data_offset = layout.header.size() + layout.gap.size();
     for (const auto& vlr : layout.vlrs) placement.point_data_offset += vlr.size();
-    const std::uint64_t points_end =
-        placement.point_data_offset + cloud.size() * layout.record_length;
+    const std::uint64_t points_end = placement.point_data_offset + points * layout.record_length;
     placement.evlr_count = static_cast<std::uint32_t>(layout.evlrs.size());
     placement.first_evlr = layout.evlrs.empty() ? 0 : points_end;
     placement.waveform_start = layout.source_waveform_start;
     if (layout.waveform_evlr >= 0) {
         placement.waveform_start = points_end;
-        for (int k = 0; k < layout.waveform_evlr; ++k)
+        for (int k = 0; k < layout.waveform_evlr; ++k) {
             placement.waveform_start += layout.evlrs[k].size();
-    } else if (layout.version_minor == 3 &&
-               layout.source_waveform_start >= layout.source_points_end &&
-               layout.source_waveform_start != 0) {
-        // LAS 1.3 keeps waveform data after the points; it moves with them.
+        }
+    } else if (layout.version_minor == 3 && layout.source_waveform_start != 0 &&
+               layout.source_waveform_start >= layout.source_points_end) {
+        // LAS 1.3 keeps waveform data after the points, carried in `trailing`.
         placement.waveform_start =
             points_end + (layout.source_waveform_start - layout.source_points_end);
     }
+    return placement;
+}
+
+void put(std::ofstream& out, const std::vector<std::uint8_t>& bytes) {
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace
+
+void write_las(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
+    validate_point_cloud(cloud, "las: '" + path + "'");
+    LasOutputLayout layout = plan_output(cloud, options, path);
+    const LasPlacement placement = place_output(layout, cloud.size());
 
     AtomicFile file(path);
     std::ofstream& out = file.stream();
-    const auto put = [&out](const std::vector<std::uint8_t>& bytes) {
-        out.write(reinterpret_cast<const char*>(bytes.data()),
-                  static_cast<std::streamsize>(bytes.size()));
-    };
-    put(layout.header);  // rewritten below once the totals are known
+    put(out, layout.header);  // rewritten below once the totals are known
     for (const auto& vlr : layout.vlrs) {
-        put(vlr.header);
-        put(vlr.payload);
+        put(out, vlr.header);
+        put(out, vlr.payload);
     }
-    put(layout.gap);
+    put(out, layout.gap);
     constexpr std::size_t kChunk = 65536;
     std::vector<std::uint8_t> block(std::min(cloud.size(), kChunk) * layout.record_length);
     LasTotals totals;
@@ -264,14 +282,14 @@ void write_las(const std::string& path, const PointCloud& cloud, const WriteOpti
                   static_cast<std::streamsize>((end - begin) * layout.record_length));
     }
     for (const auto& evlr : layout.evlrs) {
-        put(evlr.header);
-        put(evlr.payload);
+        put(out, evlr.header);
+        put(out, evlr.payload);
     }
-    put(layout.trailing);
+    put(out, layout.trailing);
     finish_header(layout.header, layout.version_minor, layout.point_format, layout.scale,
                   layout.offset, totals, placement, path);
     out.seekp(0);
-    put(layout.header);
+    put(out, layout.header);
     file.commit();
 }
 

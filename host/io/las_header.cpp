@@ -36,6 +36,12 @@ void check_scale_and_offset(const LasHeader& header, const std::string& path) {
         if (!std::isfinite(header.offset[a])) {
             throw IoError(where(path) + kAxis[a] + " offset is not finite");
         }
+        // Every 32-bit integer must map to a finite coordinate.
+        if (!std::isfinite(std::abs(scale) * 2147483648.0 + std::abs(header.offset[a]))) {
+            throw IoError(where(path) + kAxis[a] + " scale factor " + format_number(scale) +
+                          " and offset " + format_number(header.offset[a]) +
+                          " overflow the coordinate range");
+        }
     }
 }
 
@@ -105,8 +111,11 @@ std::string LasSourceFormat::crs_kind() const {
     return "";
 }
 
-LasHeader parse_header(const std::vector<std::uint8_t>& bytes, std::uint64_t file_size,
-                       const std::string& path) {
+namespace {
+
+// Signature, version and sizes: what must hold before any other field means anything.
+LasHeader parse_identity(const std::vector<std::uint8_t>& bytes, std::uint64_t file_size,
+                         const std::string& path) {
     if (file_size == 0) throw IoError(where(path) + "file is empty");
     if (bytes.size() < 4 || std::string(bytes.begin(), bytes.begin() + 4) != "LASF") {
         throw IoError(where(path) + "not a LAS file (signature '" +
@@ -124,18 +133,17 @@ LasHeader parse_header(const std::vector<std::uint8_t>& bytes, std::uint64_t fil
                       std::to_string(minor) + " (supported: 1.0 to 1.4)");
     }
     const std::size_t standard = standard_header_size(minor);
+    const std::string version = "LAS 1." + std::to_string(minor);
     if (file_size < standard || bytes.size() < standard) {
         throw IoError(where(path) + "truncated header (file has " + std::to_string(file_size) +
-                      " bytes, a LAS 1." + std::to_string(minor) + " header needs " +
-                      std::to_string(standard) + ")");
+                      " bytes, a " + version + " header needs " + std::to_string(standard) + ")");
     }
     LasHeader h;
     h.version_minor = minor;
-    h.global_encoding = load_u16(&bytes[kGlobalEncodingAt]);
     h.header_size = load_u16(&bytes[kHeaderSizeAt]);
     if (h.header_size < standard) {
         throw IoError(where(path) + "header size " + std::to_string(h.header_size) +
-                      " is too small for LAS 1." + std::to_string(minor) + " (needs at least " +
+                      " is too small for " + version + " (needs at least " +
                       std::to_string(standard) + ")");
     }
     if (file_size < h.header_size) {
@@ -148,7 +156,11 @@ LasHeader parse_header(const std::vector<std::uint8_t>& bytes, std::uint64_t fil
         throw IoError(where(path) + "offset to point data " + std::to_string(h.point_data_offset) +
                       " lies inside the header (" + std::to_string(h.header_size) + " bytes)");
     }
-    h.vlr_count = load_u32(&bytes[kVlrCountAt]);
+    return h;
+}
+
+void parse_point_format(const std::vector<std::uint8_t>& bytes, const std::string& path,
+                        LasHeader& h) {
     const std::uint8_t format_byte = bytes[kPointFormatAt];
     if (format_byte & kCompressionBits) {
         throw IoError(where(path) + "point format byte " + std::to_string(format_byte) +
@@ -166,14 +178,24 @@ LasHeader parse_header(const std::vector<std::uint8_t>& bytes, std::uint64_t fil
                       " is smaller than point format " + std::to_string(h.point_format) +
                       " needs (" + std::to_string(point_format_size(h.point_format)) + " bytes)");
     }
+}
+
+}  // namespace
+
+LasHeader parse_header(const std::vector<std::uint8_t>& bytes, std::uint64_t file_size,
+                       const std::string& path) {
+    LasHeader h = parse_identity(bytes, file_size, path);
+    h.global_encoding = load_u16(&bytes[kGlobalEncodingAt]);
+    h.vlr_count = load_u32(&bytes[kVlrCountAt]);
+    parse_point_format(bytes, path, h);
     h.point_count = load_u32(&bytes[kLegacyCountAt]);
     for (int a = 0; a < 3; ++a) {
         h.scale[a] = load_f64(&bytes[kScaleAt + 8 * a]);
         h.offset[a] = load_f64(&bytes[kOffsetAt + 8 * a]);
     }
     check_scale_and_offset(h, path);
-    if (minor >= 3) h.waveform_start = load_u64(&bytes[kWaveformStartAt]);
-    if (minor >= 4) {
+    if (h.version_minor >= 3) h.waveform_start = load_u64(&bytes[kWaveformStartAt]);
+    if (h.version_minor >= 4) {
         h.first_evlr = load_u64(&bytes[kFirstEvlrAt]);
         h.evlr_count = load_u32(&bytes[kEvlrCountAt]);
         // The 64-bit count is authoritative in 1.4; some writers fill only the legacy field.

@@ -21,7 +21,7 @@ constexpr const char* kLabelName = "label";
 constexpr const char* kLabelDescription = "0int 1bnd 2i-int 3i-bnd 4i-feat";
 constexpr std::uint8_t kFloat32Type = 9;
 constexpr std::uint8_t kUint8Type = 1;
-constexpr std::size_t kFreshPointFormat = 6;
+constexpr int kFreshPointFormat = 6;
 constexpr double kFreshScale = 0.001;
 constexpr std::size_t kMaxRecordLength = 65535;
 
