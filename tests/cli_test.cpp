@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lidar_refine/io.hpp"
 #include "support/cli_runner.hpp"
 
 namespace lidar_refine {
@@ -86,6 +87,73 @@ TEST(Cli, UsageErrorsExitWithTwo) {
     expect_error(run_cli("synth nosuchscene " + dir.file("p.ply")), 2, "nosuchscene");
     expect_error(run_cli("synth plane " + dir.file("p.ply") + " --keep 0"), 2, "keep");
     EXPECT_EQ(dir.listing(), "");
+}
+
+TEST(CliRefine, SmoothingKeepsOtherClassesAndIsDeterministic) {
+    TempDir dir("cli_refine");
+    // The tile has ground (class 2) and buildings (class 6): only buildings are refined.
+    ASSERT_EQ(run_cli("synth tile " + dir.file("tile.las") +
+                      " --points 6000 --noise 0.05 --offset 500000 4000000 0 --quiet")
+                  .exit_code,
+              0);
+    const std::string refine = "refine " + dir.file("tile.las") + " ";
+    const auto first = run_cli(refine + dir.file("a.las") + " --steps smooth --backend serial " +
+                               "--report " + dir.file("report.json"));
+    ASSERT_EQ(first.exit_code, 0) << first.err;
+    EXPECT_NE(first.out.find("a.las"), std::string::npos) << first.out;
+    const auto second =
+        run_cli(refine + dir.file("b.las") + " --steps smooth --backend serial" + " --quiet",
+                "LIDAR_REFINE_THREADS=1");
+    ASSERT_EQ(second.exit_code, 0) << second.err;
+    EXPECT_TRUE(second.out.empty()) << second.out;
+    const std::string a = testing::read_file_bytes(dir.file("a.las"));
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == testing::read_file_bytes(dir.file("b.las")))
+        << "same input, different thread counts: output bytes differ";
+    const PointCloud input = read_point_cloud(dir.file("tile.las"));
+    const PointCloud output = read_point_cloud(dir.file("a.las"));
+    ASSERT_EQ(output.size(), input.size());
+    std::size_t ground = 0, moved_buildings = 0;
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        const double moved = (output.world(i) - input.world(i)).norm();
+        if (input.classification[i] == 2) {
+            ++ground;
+            EXPECT_EQ(moved, 0.0) << "ground point " << i << " moved";
+        } else if (moved > 0.0) {
+            ++moved_buildings;
+        }
+    }
+    EXPECT_GT(ground, 1000u);
+    EXPECT_GT(moved_buildings, 100u);  // noisy roofs are smoothed
+    const std::string report = testing::read_file_bytes(dir.file("report.json"));
+    for (const char* key : {"\"spacing_m\"", "\"boundary_points\"", "\"stages\"",
+                            "\"normal_smoothing\"", "\"seconds\"", "\"theta_c_deg\""}) {
+        EXPECT_NE(report.find(key), std::string::npos) << key << " missing in " << report;
+    }
+}
+
+TEST(CliRefine, RefusesBadStepsAndParameters) {
+    TempDir dir("cli_refine_bad");
+    ASSERT_EQ(run_cli("synth plane " + dir.file("p.ply") + " --quiet").exit_code, 0);
+    const std::string refine = "refine " + dir.file("p.ply") + " " + dir.file("o.ply");
+    expect_error(run_cli(refine + " --steps smooth,polish"), 2, "polish");
+    expect_error(run_cli(refine + " --beta -1 --steps smooth"), 2, "beta");
+    expect_error(run_cli(refine + " --spacing nan --steps smooth"), 2, "--spacing");
+    expect_error(run_cli(refine + " --backend quantum --steps smooth"), 2, "quantum");
+    expect_error(run_cli(refine + " --classes 6 --steps smooth"), 1, "no classification");
+    EXPECT_FALSE(file_exists(dir.file("o.ply")));
+}
+
+TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
+    TempDir dir("cli_tiny");
+    std::ofstream(dir.file("one.xyz")) << "500000.0 4000000.0 12.0\n";
+    std::ofstream(dir.file("dups.xyz")) << "1 1 1\n1 1 1\n1 1 1\n2 1 1\n";
+    for (const char* name : {"one", "dups"}) {
+        const auto r = run_cli("refine " + dir.file(std::string(name) + ".xyz") + " " +
+                               dir.file(std::string(name) + "_out.xyz") + " --steps smooth");
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        EXPECT_TRUE(file_exists(dir.file(std::string(name) + "_out.xyz"))) << name;
+    }
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ CliResult run_cli(const std::string& args, const std::string& env) {
                                                            "_" + std::to_string(counter++)))
                                  .string();
     const std::string command = env + (env.empty() ? "" : " ") + "'" + LIDAR_REFINE_CLI_PATH +
-                                "' " + args + " >'" + base + ".out' 2>'" + base + ".err' </dev/null";
+                                "' " + args + " >'" + base + ".out' 2>'" + base +
+                                ".err' </dev/null";
     const int status = std::system(command.c_str());
     CliResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

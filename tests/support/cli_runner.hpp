@@ -17,7 +17,7 @@ CliResult run_cli(const std::string& args, const std::string& env = "");
 
 /// A fresh empty directory under the test temp dir, removed by the destructor.
 class TempDir {
-public:
+  public:
     explicit TempDir(const std::string& name);
     ~TempDir();
     TempDir(const TempDir&) = delete;
@@ -27,7 +27,7 @@ public:
     /// Names of the entries in the directory, sorted.
     std::string listing() const;
 
-private:
+  private:
     std::string path_;
 };
 
