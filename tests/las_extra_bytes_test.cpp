@@ -200,6 +200,40 @@ TEST(LasExtraBytes, LasBefore14GetsNoNewFields) {
     EXPECT_EQ(read_bytes(dir.file("out.las")), builder.bytes());
 }
 
+TEST(LasExtraBytes, UpgradeTo14KeepsEveryRecordAndAddsTheToolsFields) {
+    LasFileBuilder builder(2, 3);  // LAS 1.2, point format 3 (34-byte records)
+    builder.add_vlr("LASF_Projection", 34735, std::vector<std::uint8_t>(40, 3), "GeoTIFF keys");
+    builder.add_random_records(30, 8);
+    TempDir dir;
+    builder.write(dir.file("in.las"));
+    PointCloud cloud = read_las(dir.file("in.las"));
+    add_tool_fields(cloud, 5);
+    WriteOptions options;
+    options.las_upgrade_to_1_4 = true;
+    write_las(dir.file("out.las"), cloud, options);
+    const auto in = builder.bytes();
+    const auto out = read_bytes(dir.file("out.las"));
+    EXPECT_EQ(out[24], 1);
+    EXPECT_EQ(out[25], 4);
+    EXPECT_EQ(get_u16(out, 94), 375u);
+    EXPECT_EQ(out[104], 3);                        // same point format
+    EXPECT_EQ(get_u16(out, 105), 34u + 12u + 1u);  // + NormalX/Y/Z floats + label byte
+    EXPECT_EQ(get_u64(out, 247), 30u);             // 64-bit point count
+    EXPECT_EQ(get_u32(out, 107), 30u);             // legacy count kept for format 3
+    EXPECT_EQ(find_vlr(out, "LASF_Projection", 34735), std::vector<std::uint8_t>(40, 3));
+    // Every source record is carried byte for byte ahead of the added fields.
+    const std::size_t in_points = get_u32(in, 96), out_points = get_u32(out, 96);
+    for (std::size_t i = 0; i < 30; ++i) {
+        EXPECT_TRUE(std::equal(in.begin() + in_points + 34 * i,
+                               in.begin() + in_points + 34 * (i + 1),
+                               out.begin() + out_points + 47 * i))
+            << "record " << i;
+    }
+    const PointCloud back = read_las(dir.file("out.las"));
+    expect_tool_fields(back, cloud);
+    for (std::size_t i = 0; i < cloud.size(); ++i) ASSERT_EQ(back.world(i), cloud.world(i)) << i;
+}
+
 TEST(LasExtraBytes, OptionsCanLeaveTheToolsFieldsOut) {
     LasFileBuilder builder(4, 6);
     builder.add_random_records(10, 4);

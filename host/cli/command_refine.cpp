@@ -131,6 +131,7 @@ int run_refine(const std::vector<std::string>& args) {
     const PointCloud output = merge_refined(input, selected, work);
     WriteOptions write;
     write.ply_binary = !options.ply_ascii;
+    write.las_upgrade_to_1_4 = options.las_1_4;
     const auto write_start = std::chrono::steady_clock::now();
     write_point_cloud(positional[1], output, write);
     run.write_seconds =

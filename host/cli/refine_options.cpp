@@ -114,6 +114,10 @@ std::vector<OptionSpec> refine_option_table(RefineCommandOptions& o) {
          {},
          "write PLY as ascii instead of binary little endian",
          store_true(o.ply_ascii)},
+        {"--las-1.4",
+         {},
+         "write LAS 1.0-1.2 input as LAS 1.4 so normals and labels are kept",
+         store_true(o.las_1_4)},
         {"--quiet", {}, "print nothing on success", store_true(o.quiet)},
     };
 }

@@ -20,6 +20,7 @@ struct RefineCommandOptions {
     std::string report_path;
     bool quiet = false;
     bool ply_ascii = false;
+    bool las_1_4 = false;
 };
 
 /// The table for `options`; the lambdas write into it, so it must outlive the table.

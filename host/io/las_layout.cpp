@@ -105,8 +105,24 @@ void add_fields(LasOutputLayout& layout, const std::vector<ExtraBytesField>& sou
     record->update_length();
 }
 
+// Turns a LAS 1.0-1.3 header into a LAS 1.4 one: the 1.4-only fields (waveform start, EVLRs,
+// 64-bit counts) are inserted after the standard block and filled in by finish_header; bytes the
+// source kept past its standard header stay past the new one.
+void upgrade_to_1_4(LasOutputLayout& layout, int source_minor) {
+    const std::size_t old_size = standard_header_size(source_minor);
+    const std::size_t new_size = standard_header_size(4);
+    std::vector<std::uint8_t> header(layout.header.begin(), layout.header.begin() + old_size);
+    header.resize(new_size, 0);
+    header.insert(header.end(), layout.header.begin() + old_size, layout.header.end());
+    header[kVersionMinorAt] = 4;
+    store_u16(&header[kHeaderSizeAt], static_cast<std::uint16_t>(header.size()));
+    layout.header = std::move(header);
+    layout.version_minor = 4;
+}
+
 LasOutputLayout layout_from_source(const LasSourceFormat& source, const PointCloud& cloud,
-                                   bool want_normals, bool want_labels, const std::string& path) {
+                                   bool want_normals, bool want_labels, bool upgrade,
+                                   const std::string& path) {
     LasOutputLayout layout;
     const LasHeader& h = source.header;
     layout.header = source.header_bytes;
@@ -124,6 +140,15 @@ LasOutputLayout layout_from_source(const LasSourceFormat& source, const PointClo
     layout.waveform_evlr = source.waveform_evlr;
     layout.source_waveform_start = h.waveform_start;
     layout.source_points_end = h.point_data_offset + h.point_count * h.record_length;
+    const bool waveform = h.waveform_start != 0 || !source.trailing.empty();
+    if (upgrade && h.version_minor < 4) {
+        if (waveform) {
+            log_warning(where(path) + "LAS 1." + std::to_string(h.version_minor) +
+                        " input with waveform data keeps its version");
+        } else {
+            upgrade_to_1_4(layout, h.version_minor);
+        }
+    }
 
     const ExistingFields existing = find_existing(source.extra_fields);
     if (want_normals) layout.normal_fields = existing.normals;
@@ -136,9 +161,10 @@ LasOutputLayout layout_from_source(const LasSourceFormat& source, const PointClo
         add_normals = add_normals && !existing.normal_name_taken;
         add_label = add_label && !existing.label_name_taken;
     }
-    if ((add_normals || add_label) && h.version_minor < 4) {
+    if ((add_normals || add_label) && layout.version_minor < 4) {
         log_warning(where(path) + "normals and labels are not written: extra-bytes fields " +
-                    "need LAS 1.4 and the input is LAS 1." + std::to_string(h.version_minor));
+                    "need LAS 1.4 and the input is LAS 1." + std::to_string(h.version_minor) +
+                    " (--las-1.4 upgrades the output)");
         return layout;
     }
     if (add_normals || add_label)
@@ -181,7 +207,10 @@ LasOutputLayout plan_output(const PointCloud& cloud, const WriteOptions& options
     const bool want_labels = options.write_labels && cloud.has_labels();
     const LasSourceFormat* source = nullptr;
     if (cloud.records) source = dynamic_cast<const LasSourceFormat*>(cloud.records->format.get());
-    if (source) return layout_from_source(*source, cloud, want_normals, want_labels, path);
+    if (source) {
+        return layout_from_source(*source, cloud, want_normals, want_labels,
+                                  options.las_upgrade_to_1_4, path);
+    }
     return fresh_layout(cloud, want_normals, want_labels, path);
 }
 

@@ -23,6 +23,9 @@ struct WriteOptions {
     bool write_normals = true;  ///< write normals when the cloud has them
     bool write_labels = true;   ///< write per-point labels when the cloud has them
     bool ply_binary = true;     ///< PLY: binary little endian (true) or ascii (false)
+    /// LAS: write an input of LAS 1.0-1.2 as LAS 1.4 with the same point format, so normals and
+    /// labels fit as extra bytes (LAS 1.3 input with waveform data keeps its version).
+    bool las_upgrade_to_1_4 = false;
 };
 
 /// Reads any supported format. Throws IoError naming the file and the problem.
