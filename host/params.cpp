@@ -93,9 +93,7 @@ void PositionSmoothingParams::validate() const {
     check_count("position_smoothing.iterations", iterations, 0, 100);
 }
 
-void BoundaryDirectionParams::validate() const {
-    check_count("boundary_direction.k", k, 1, 256);
-}
+void BoundaryDirectionParams::validate() const { check_count("boundary_direction.k", k, 1, 256); }
 
 void BoundaryDirectionSmoothingParams::validate() const {
     check_derived_length("boundary_direction_smoothing.radius", radius);
@@ -119,13 +117,16 @@ void UpsamplingParams::validate() const {
     check_derived_length("upsampling.gamma", gamma);
     check_derived_length("upsampling.gamma_max", gamma_max);
     if (gamma > 0.0 && gamma_max > 0.0 && gamma_max <= gamma) {
-        reject("upsampling.gamma_max", gamma_max, "(gamma, inf) with gamma = " +
-                                                      format_value(gamma));
+        reject("upsampling.gamma_max", gamma_max,
+               "(gamma, inf) with gamma = " + format_value(gamma));
     }
     check_open("upsampling.theta_c_deg", theta_c_deg, 0.0, 360.0);
     check_open("upsampling.theta_min_deg", theta_min_deg, 0.0, 90.0);
     check_open("upsampling.sigma_g_deg", sigma_g_deg, 0.0, 90.0);
     check_count("upsampling.max_insertions_per_point", max_insertions_per_point, 1, 1024);
+    if (!std::isfinite(min_separation) || min_separation < 0.0 || min_separation >= 1.0) {
+        reject("upsampling.min_separation", min_separation, "[0, 1)");
+    }
 }
 
 void FeatureEnhanceParams::validate() const {

@@ -10,7 +10,7 @@ namespace {
 
 // Runs one stage, timing it, announcing it to the progress sink and appending its report.
 class StageRunner {
-public:
+  public:
     StageRunner(SmoothingReport& report, const ProgressSink& progress)
         : report_(report), progress_(progress) {}
 
@@ -30,7 +30,7 @@ public:
         if (progress_) progress_(name, 1.0);
     }
 
-private:
+  private:
     SmoothingReport& report_;
     const ProgressSink& progress_;
 };
@@ -45,8 +45,8 @@ void label_degenerate(PointCloud& cloud) {
 
 }  // namespace
 
-SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params,
-                                   Backend& backend, const ProgressSink& progress,
+SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params, Backend& backend,
+                                   const ProgressSink& progress,
                                    std::vector<Eigen::Vector3d>* boundary_directions) {
     params.validate();
     validate_point_cloud(cloud, "refine");

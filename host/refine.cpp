@@ -28,9 +28,10 @@ void require_normals(const PointCloud& cloud, const std::string& stage) {
 
 void require_boundary_labels(const PointCloud& cloud, const std::string& stage) {
     if (cloud.labels.size() != cloud.size() || cloud.roof_blocks.size() != cloud.size()) {
-        throw InputError(stage + ": the cloud needs labels and roof blocks (detect_boundary, "
-                         "compute_roof_blocks) for its " + std::to_string(cloud.size()) +
-                         " points");
+        throw InputError(stage +
+                         ": the cloud needs labels and roof blocks (detect_boundary, "
+                         "compute_roof_blocks) for its " +
+                         std::to_string(cloud.size()) + " points");
     }
 }
 
@@ -52,8 +53,8 @@ std::size_t count_changed(const std::vector<Eigen::Vector3d>& a,
 void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend) {
     params.validate();
     require_resolved("normals.radius", params.radius);
-    const NeighbourLists lists = radius_or_knn_lists(cloud.positions, params.radius,
-                                                     static_cast<std::size_t>(params.k));
+    const NeighbourLists lists =
+        radius_or_knn_lists(cloud.positions, params.radius, static_cast<std::size_t>(params.k));
     std::vector<Eigen::Vector3d> normals;
     backend.estimate_normals(cloud.positions, lists, normals);
     cloud.normals = std::move(normals);
@@ -68,8 +69,8 @@ BoundaryDetection detect_boundary(PointCloud& cloud, const BoundaryParams& param
     require_normals(cloud, "detect_boundary");
     // Twice the minimum leaves room for candidates the height filter drops.
     const NeighbourLists lists =
-        radius_or_knn_lists(cloud.positions, params.radius,
-                            2 * static_cast<std::size_t>(params.min_neighbours), params.max_radius);
+        radius_lists_with_minimum(cloud.positions, params.radius, params.max_radius,
+                                  2 * static_cast<std::size_t>(params.min_neighbours));
     BoundaryDetection detection;
     backend.detect_boundary(cloud.positions, cloud.normals, lists, params, detection);
     cloud.labels.resize(cloud.size());
@@ -115,9 +116,9 @@ std::vector<Eigen::Vector3d> estimate_boundary_directions(const PointCloud& clou
                                                           Backend& backend) {
     params.validate();
     require_boundary_labels(cloud, "estimate_boundary_directions");
-    const BoundaryLists lists = build_boundary_lists(cloud.positions, boundary_flags(cloud),
-                                                     cloud.roof_blocks,
-                                                     static_cast<std::size_t>(params.k), 0.0);
+    const BoundaryLists lists =
+        build_boundary_lists(cloud.positions, boundary_flags(cloud), cloud.roof_blocks,
+                             static_cast<std::size_t>(params.k), 0.0);
     std::vector<Eigen::Vector3d> directions;
     backend.estimate_boundary_directions(cloud.positions, lists.block_knn, directions);
     return directions;

@@ -11,7 +11,7 @@ namespace lidar_refine {
 namespace {
 
 class DisjointSets {
-public:
+  public:
     explicit DisjointSets(std::size_t n) : parent_(n) {
         std::iota(parent_.begin(), parent_.end(), std::size_t{0});
     }
@@ -28,7 +28,7 @@ public:
         if (a != b) parent_[std::max(a, b)] = std::min(a, b);
     }
 
-private:
+  private:
     std::vector<std::size_t> parent_;
 };
 
@@ -45,10 +45,10 @@ bool position_less(const Eigen::Vector3d& a, std::size_t ia, const Eigen::Vector
 std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params) {
     params.validate();
     if (!(params.radius > 0.0) || !(params.height_tolerance > 0.0)) {
-        throw InvalidParameter("params: boundary.radius and boundary.height_tolerance must be "
-                               "resolved (RefineParams::resolve), got " +
-                               std::to_string(params.radius) + " and " +
-                               std::to_string(params.height_tolerance));
+        throw InvalidParameter(
+            "params: boundary.radius and boundary.height_tolerance must be "
+            "resolved (RefineParams::resolve), got " +
+            std::to_string(params.radius) + " and " + std::to_string(params.height_tolerance));
     }
     const std::size_t n = cloud.size();
     const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
@@ -56,7 +56,8 @@ std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params)
     for (std::size_t i = 0; i < n; ++i) {
         for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
             const auto k = static_cast<std::size_t>(*j);
-            if (std::abs(cloud.positions[k].z() - cloud.positions[i].z()) <= params.height_tolerance) {
+            if (std::abs(cloud.positions[k].z() - cloud.positions[i].z()) <=
+                params.height_tolerance) {
                 sets.unite(i, k);
             }
         }
@@ -66,7 +67,8 @@ std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params)
     for (std::size_t i = 0; i < n; ++i) {
         const std::size_t root = sets.find(i);
         std::size_t& best = representative[root];
-        if (best == n || position_less(cloud.positions[i], i, cloud.positions[best], best)) best = i;
+        if (best == n || position_less(cloud.positions[i], i, cloud.positions[best], best))
+            best = i;
     }
     std::vector<std::size_t> roots;
     for (std::size_t i = 0; i < n; ++i) {
@@ -77,7 +79,8 @@ std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params)
         return position_less(cloud.positions[ra], ra, cloud.positions[rb], rb);
     });
     std::vector<std::int32_t> label_of_root(n, -1);
-    for (std::size_t l = 0; l < roots.size(); ++l) label_of_root[roots[l]] = static_cast<std::int32_t>(l);
+    for (std::size_t l = 0; l < roots.size(); ++l)
+        label_of_root[roots[l]] = static_cast<std::int32_t>(l);
     cloud.roof_blocks.resize(n);
     for (std::size_t i = 0; i < n; ++i) cloud.roof_blocks[i] = label_of_root[sets.find(i)];
     return roots.size();

@@ -61,8 +61,8 @@ double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Ve
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params) {
     params.validate();
     SpacingEstimate estimate;
-    const std::vector<Eigen::Vector3d> points = distinct_positions(cloud.positions,
-                                                                   estimate.duplicates);
+    const std::vector<Eigen::Vector3d> points =
+        distinct_positions(cloud.positions, estimate.duplicates);
     estimate.distinct = points.size();
     if (params.spacing > 0.0) {
         estimate.spacing = params.spacing;

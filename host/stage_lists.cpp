@@ -35,7 +35,8 @@ NeighbourLists build_rows(std::size_t count,
                          std::to_string(count) + ")");
     }
     // Fixed chunking, independent of the thread count, concatenated in order.
-    const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(count / 1024 + 1, 64));
+    const std::size_t chunks =
+        std::max<std::size_t>(1, std::min<std::size_t>(count / 1024 + 1, 64));
     std::vector<std::vector<std::int32_t>> chunk_indices(chunks);
     std::vector<std::size_t> counts(count, 0);
     parallel_for_chunks(chunks, [&](std::size_t c0, std::size_t c1) {
@@ -67,14 +68,12 @@ NeighbourLists build_rows(std::size_t count,
 }
 
 NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions, double radius,
-                                   std::size_t k, double knn_max_radius) {
-    const double max_sq = knn_max_radius * knn_max_radius;
+                                   std::size_t k) {
     const PointIndex index(positions, SearchSpace::k3d);
     return build_rows(positions.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
         thread_local std::vector<Neighbour> within, nearest;
         index.radius_search(positions[i], radius, within);
         index.knn_search(positions[i], k + 1, nearest);
-        while (!nearest.empty() && nearest.back().distance_sq > max_sq) nearest.pop_back();
         const auto& longer = within.size() >= nearest.size() ? within : nearest;
         std::size_t kept = 0;
         for (const Neighbour& nb : longer) {
@@ -83,6 +82,23 @@ NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions
             if (&longer == &nearest && kept == k) break;
             row.push_back(static_cast<std::int32_t>(nb.index));
             ++kept;
+        }
+    });
+}
+
+NeighbourLists radius_lists_with_minimum(const std::vector<Eigen::Vector3d>& positions,
+                                         double radius, double max_radius, std::size_t minimum) {
+    const PointIndex index(positions, SearchSpace::k3d);
+    const double radius_sq = radius * radius;
+    // One query at the larger radius replaces a radius query plus a k-nearest query.
+    const double outer = std::max(radius, minimum > 0 ? max_radius : radius);
+    return build_rows(positions.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
+        thread_local std::vector<Neighbour> found;
+        index.radius_search(positions[i], outer, found);
+        for (const Neighbour& nb : found) {
+            if (nb.index == i) continue;
+            if (nb.distance_sq > radius_sq && row.size() >= minimum) break;
+            row.push_back(static_cast<std::int32_t>(nb.index));
         }
     });
 }
@@ -133,10 +149,12 @@ BoundaryLists build_boundary_lists(const std::vector<Eigen::Vector3d>& positions
             if (boundary[i] == 0) return;
             thread_local std::vector<Neighbour> found;
             xy_index.radius_search(positions[i], radius, found);
-            for (const Neighbour& nb : found) row.push_back(static_cast<std::int32_t>(members[nb.index]));
+            for (const Neighbour& nb : found)
+                row.push_back(static_cast<std::int32_t>(members[nb.index]));
         });
         lists.block_xy_radius = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
-            for (const std::int32_t* j = lists.xy_radius.begin(i); j != lists.xy_radius.end(i); ++j) {
+            for (const std::int32_t* j = lists.xy_radius.begin(i); j != lists.xy_radius.end(i);
+                 ++j) {
                 if (block_of(static_cast<std::size_t>(*j)) == block_of(i)) row.push_back(*j);
             }
         });
@@ -153,7 +171,8 @@ NeighbourLists interior_to_boundary_lists(const std::vector<Eigen::Vector3d>& po
         if (boundary[i] != 0 || members.empty()) return;
         thread_local std::vector<Neighbour> found;
         index.radius_search(positions[i], radius, found);
-        for (const Neighbour& nb : found) row.push_back(static_cast<std::int32_t>(members[nb.index]));
+        for (const Neighbour& nb : found)
+            row.push_back(static_cast<std::int32_t>(members[nb.index]));
     });
 }
 

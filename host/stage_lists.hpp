@@ -5,7 +5,6 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <vector>
 
 #include "lidar_refine/neighbours.hpp"
@@ -17,21 +16,24 @@ namespace lidar_refine {
 NeighbourLists build_rows(std::size_t count,
                           const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row);
 
-/// Per point, the longer of "the k nearest within knn_max_radius" and "all within radius" (3D,
-/// excluding the point): both are sorted by distance, so the longer contains the shorter.
+/// Per point, the longer of "the k nearest" and "all within radius" (3D, excluding the point):
+/// both are sorted by distance, so the longer contains the shorter.
 NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions, double radius,
-                                   std::size_t k,
-                                   double knn_max_radius = std::numeric_limits<double>::infinity());
+                                   std::size_t k);
+
+/// Per point (excluding it), all points within `radius`, or the `minimum` nearest within
+/// `max_radius` when those are more (3D, sorted by distance): boundary detection's candidates.
+NeighbourLists radius_lists_with_minimum(const std::vector<Eigen::Vector3d>& positions,
+                                         double radius, double max_radius, std::size_t minimum);
 
 /// All points within `radius` (3D), including the point itself: the bilateral stages' N_r(p).
-NeighbourLists radius_lists_with_self(const std::vector<Eigen::Vector3d>& positions,
-                                      double radius);
+NeighbourLists radius_lists_with_self(const std::vector<Eigen::Vector3d>& positions, double radius);
 
 /// The boundary neighbourhoods of SPEC section 1. Rows of interior points are empty; rows of a
 /// boundary point include the point itself.
 struct BoundaryLists {
-    NeighbourLists block_knn;  ///< b and N^Bs_k(b): k nearest same-block boundary points (3D)
-    NeighbourLists xy_radius;  ///< N^B_r(b): boundary points within x-y distance r, any block
+    NeighbourLists block_knn;        ///< b and N^Bs_k(b): k nearest same-block boundary points (3D)
+    NeighbourLists xy_radius;        ///< N^B_r(b): boundary points within x-y distance r, any block
     NeighbourLists block_xy_radius;  ///< N^Bs_r(b): those of xy_radius in b's block
 };
 
@@ -45,7 +47,6 @@ BoundaryLists build_boundary_lists(const std::vector<Eigen::Vector3d>& positions
 /// For each interior point, the boundary points within 3D distance `radius` (empty rows for
 /// boundary points): the candidates of the interior follow-up (SPEC 2.6).
 NeighbourLists interior_to_boundary_lists(const std::vector<Eigen::Vector3d>& positions,
-                                          const std::vector<std::uint8_t>& boundary,
-                                          double radius);
+                                          const std::vector<std::uint8_t>& boundary, double radius);
 
 }  // namespace lidar_refine

@@ -56,7 +56,11 @@ set(LIDAR_REFINE_TEST_LABELS
     "position_smoothing_test=reference"
     "boundary_smoothing_test=reference"
     "invariance_test=reference"
-    "edge_cases_test=reference")
+    "edge_cases_test=reference"
+    "upsampling_test=reference"
+    "boundary_upsampling_test=reference"
+    "feature_enhance_test=reference"
+    "upsampling_edge_cases_test=reference")
 file(GLOB LIDAR_REFINE_TEST_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(file IN LISTS LIDAR_REFINE_TEST_FILES)
     get_filename_component(name "${file}" NAME_WE)

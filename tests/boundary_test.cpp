@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/neighbours.hpp"
@@ -31,7 +32,7 @@ bool on_outer_ring(const Eigen::Vector3d& p, int n) {
 }
 
 class BoundaryRuleTest : public ::testing::TestWithParam<int> {
-protected:
+  protected:
     BoundaryParams rule() const {
         BoundaryParams params;
         params.min_neighbours = GetParam();
@@ -154,6 +155,77 @@ TEST_P(BoundaryRuleTest, IsolatedPointsAreBoundary) {
     }
 }
 
+struct ScanlineScores {
+    double deep_labelled = 0.0;     // fraction of deep interior points labelled boundary
+    double outline_coverage = 0.0;  // covered outline samples with a labelled point near
+    std::size_t deep_points = 0;
+};
+
+// The paper's Fig. 3 building sampled in aerial scan lines (along-track spacing three times
+// finer than across-track) with Gaussian noise of 0.25 s.
+ScanlineScores score_scanline_detection(int min_neighbours, std::uint64_t seed) {
+    SceneOptions options;
+    options.sampling = Sampling::kScanlines;
+    options.noise_sigma = 0.25 * 0.5;
+    options.seed = seed;
+    SyntheticScene scene = make_scene("two-blocks", options);
+    BoundaryParams params;
+    params.min_neighbours = min_neighbours;
+    const double s = scene.nominal_spacing;
+    detect(scene.cloud, params, s);
+    const double r = params.beta * s;
+
+    ScanlineScores scores;
+    std::size_t deep_labelled = 0;
+    std::vector<Eigen::Vector3d> labelled;
+    for (std::size_t i = 0; i < scene.cloud.size(); ++i) {
+        const Eigen::Vector3d w = scene.cloud.world(i);
+        const bool boundary = is_boundary(scene.cloud.labels[i]);
+        if (boundary) labelled.push_back(scene.cloud.positions[i]);
+        if (scene.truth->inside_footprint(w) && scene.truth->distance_to_outline(w) > 2.0 * r) {
+            ++scores.deep_points;
+            deep_labelled += boundary ? 1 : 0;
+        }
+    }
+    scores.deep_labelled =
+        static_cast<double>(deep_labelled) / static_cast<double>(scores.deep_points);
+    const PointIndex all(scene.cloud.positions, SearchSpace::kXy);
+    const PointIndex marked(labelled, SearchSpace::kXy);
+    std::size_t covered = 0, found = 0;
+    std::vector<Neighbour> near;
+    for (const Eigen::Vector3d& sample : scene.truth->sample_outline(0.1 * s)) {
+        const Eigen::Vector3d local = sample - scene.cloud.origin;
+        all.radius_search(local, s, near);
+        if (near.empty()) continue;
+        ++covered;
+        marked.radius_search(local, s, near);
+        found += near.empty() ? 0 : 1;
+    }
+    scores.outline_coverage = static_cast<double>(found) / static_cast<double>(covered);
+    return scores;
+}
+
+// SPEC section 1, measured weakness: the literal criterion labels about a quarter of the deep
+// interior of noisy scan-line data; the minimum neighbourhood of 24 labels almost none there
+// and still marks the whole outline (docs/decisions.md: 27% vs 0.0% on a 30 x 30 m roof).
+TEST(BoundaryScanlineTest, RobustRuleKeepsNoisyScanlineInteriorsInterior) {
+    for (const std::uint64_t seed : {3u, 4u}) {
+        SCOPED_TRACE("two-blocks, scan lines, noise 0.25 s, seed " + std::to_string(seed));
+        const ScanlineScores literal = score_scanline_detection(0, seed);
+        const ScanlineScores robust =
+            score_scanline_detection(BoundaryParams{}.min_neighbours, seed);
+        EXPECT_GT(robust.deep_points, 300u);
+        EXPECT_GT(literal.deep_labelled, 0.10) << "the literal criterion's weakness is gone?";
+        EXPECT_LE(robust.deep_labelled, 0.03);
+        EXPECT_GE(robust.outline_coverage, 0.90);
+        std::printf(
+            "seed %u: literal labels %.1f%% of the deep interior, robust %.2f%%; "
+            "outline coverage %.1f%%\n",
+            static_cast<unsigned>(seed), 100.0 * literal.deep_labelled,
+            100.0 * robust.deep_labelled, 100.0 * robust.outline_coverage);
+    }
+}
+
 TEST(BoundaryParamsTest, RejectsOutOfRangeValuesNamingTheField) {
     BoundaryParams params;
     params.theta_c_deg = 400.0;
@@ -179,9 +251,9 @@ TEST(BoundaryParamsTest, RejectsOutOfRangeValuesNamingTheField) {
 
 INSTANTIATE_TEST_SUITE_P(LiteralAndRobust, BoundaryRuleTest, ::testing::Values(0, 24),
                          [](const ::testing::TestParamInfo<int>& rule) {
-                             return rule.param == 0 ? std::string("literal")
-                                                    : "min_neighbours_" +
-                                                          std::to_string(rule.param);
+                             return rule.param == 0
+                                        ? std::string("literal")
+                                        : "min_neighbours_" + std::to_string(rule.param);
                          });
 
 }  // namespace

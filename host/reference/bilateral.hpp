@@ -13,14 +13,14 @@ inline double spatial_weight(double distance, double sigma_f) {
 
 /// Influence weight g(t) = exp(-(t / (1 - cos sigma_g))^2) for a difference t = 1 - <a, b>.
 class InfluenceWeight {
-public:
+  public:
     explicit InfluenceWeight(double sigma_g_radians) : scale_(1.0 - std::cos(sigma_g_radians)) {}
     double operator()(double difference) const {
         const double t = difference / scale_;
         return std::exp(-t * t);
     }
 
-private:
+  private:
     double scale_;
 };
 

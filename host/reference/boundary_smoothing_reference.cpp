@@ -1,6 +1,6 @@
 // SPEC 2.5: boundary position smoothing, the serial reference. The prediction from b_i is the
-// projection of b onto b_i's boundary line, split into an x-y part (lines of every block seen
-// from above: walls connect blocks) and a z part (own block only).
+// projection of b onto a boundary line through b_i, split into an x-y part (lines of every block
+// seen from above: walls connect blocks) and a z part (own block only).
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -12,7 +12,18 @@
 namespace lidar_refine::reference {
 namespace {
 
-// x-y part: projection of xy(b) onto the 2D line through xy(b_i) along xy(d_i).
+// The direction halfway between two sign-free directions. Differs from the paper, which
+// projects onto the line along d_i: on a boundary of radius R that line passes d^2 / 2R outside
+// b, so every pass pushed a hole's rim outwards (measured: the square-hole rim error grew 13%
+// over 8 passes); the line through b_i along the bisector of d_b and d_i is parallel to the
+// chord of a circle through b and b_i, so b lies on it (docs/decisions.md).
+template <typename Vector>
+Vector bisector(const Vector& a, const Vector& b) {
+    return normalised_or_zero(Vector(a.dot(b) < 0.0 ? Vector(a - b) : Vector(a + b)));
+}
+
+// x-y part: projection of xy(b) onto the 2D line through xy(b_i) along the bisector of xy(d_b)
+// and xy(d_i).
 Eigen::Vector2d predict_xy(const std::vector<Eigen::Vector3d>& positions,
                            const std::vector<Eigen::Vector3d>& directions,
                            const NeighbourLists& neighbours, double sigma_f,
@@ -25,9 +36,11 @@ Eigen::Vector2d predict_xy(const std::vector<Eigen::Vector3d>& positions,
         const auto i = static_cast<std::size_t>(*j);
         const Eigen::Vector2d xy_i = positions[i].head<2>();
         const Eigen::Vector2d t_i = normalised_or_zero(Eigen::Vector2d(directions[i].head<2>()));
+        const Eigen::Vector2d line = bisector(t_b, t_i);
         // A vertical boundary line has no x-y direction: it predicts b where it is.
         const Eigen::Vector2d prediction =
-            t_i.squaredNorm() > 0.0 ? Eigen::Vector2d(xy_i + (xy_b - xy_i).dot(t_i) * t_i) : xy_b;
+            line.squaredNorm() > 0.0 ? Eigen::Vector2d(xy_i + (xy_b - xy_i).dot(line) * line)
+                                     : xy_b;
         const double w =
             spatial_weight((xy_i - xy_b).norm(), sigma_f) * g(1.0 - std::abs(t_b.dot(t_i)));
         sum += w * prediction;
@@ -36,7 +49,8 @@ Eigen::Vector2d predict_xy(const std::vector<Eigen::Vector3d>& positions,
     return weight_sum > 0.0 ? Eigen::Vector2d(sum / weight_sum) : xy_b;
 }
 
-// z part: z of the projection of b onto the 3D line through b_i along d_i.
+// z part: z of the projection of b onto the 3D line through b_i along the bisector of d_b and
+// d_i.
 double predict_z(const std::vector<Eigen::Vector3d>& positions,
                  const std::vector<Eigen::Vector3d>& directions, const NeighbourLists& neighbours,
                  double sigma_f, const InfluenceWeight& g, std::size_t b) {
@@ -48,9 +62,10 @@ double predict_z(const std::vector<Eigen::Vector3d>& positions,
         const auto i = static_cast<std::size_t>(*j);
         const Eigen::Vector3d& p_i = positions[i];
         const Eigen::Vector3d& d_i = directions[i];
-        const double prediction = p_i.z() + (p_b - p_i).dot(d_i) * d_i.z();
-        const double w = spatial_weight(std::abs(p_i.z() - p_b.z()), sigma_f) *
-                         g(1.0 - std::abs(d_b.dot(d_i)));
+        const Eigen::Vector3d line = bisector(d_b, d_i);
+        const double prediction = p_i.z() + (p_b - p_i).dot(line) * line.z();
+        const double w =
+            spatial_weight(std::abs(p_i.z() - p_b.z()), sigma_f) * g(1.0 - std::abs(d_b.dot(d_i)));
         sum += w * prediction;
         weight_sum += w;
     }
@@ -82,7 +97,8 @@ void smooth_boundary_positions(const std::vector<Eigen::Vector3d>& positions_in,
             const Eigen::Vector3d target(xy.x(), xy.y(), z);
             // Move in the tangent plane, across the boundary line only: keeps the normal
             // smoothing's result and the spacing along the boundary.
-            const Eigen::Vector3d u = normalised_or_zero(Eigen::Vector3d(normals[b].cross(directions[b])));
+            const Eigen::Vector3d u =
+                normalised_or_zero(Eigen::Vector3d(normals[b].cross(directions[b])));
             positions_out[b] = p + (target - p).dot(u) * u;
         }
     });

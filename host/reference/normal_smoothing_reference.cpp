@@ -20,11 +20,11 @@ void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
                 const auto k = static_cast<std::size_t>(*j);
                 // Normals are sign-free here: a neighbour pointing away counts flipped.
                 const double cosine = n_p.dot(normals_in[k]);
-                const Eigen::Vector3d n_i = cosine < 0.0 ? Eigen::Vector3d(-normals_in[k])
-                                                         : normals_in[k];
-                const double w = spatial_weight((positions[k] - positions[i]).norm(),
-                                                params.sigma_f) *
-                                 g(1.0 - std::abs(cosine));
+                const Eigen::Vector3d n_i =
+                    cosine < 0.0 ? Eigen::Vector3d(-normals_in[k]) : normals_in[k];
+                const double w =
+                    spatial_weight((positions[k] - positions[i]).norm(), params.sigma_f) *
+                    g(1.0 - std::abs(cosine));
                 sum += w * n_i;
             }
             // The sum includes p itself (D6) with weight 1, so it is never zero for a unit n_p

@@ -12,7 +12,8 @@ namespace {
 // Orients n so that n_z >= 0; a horizontal n gets its first non-zero x-y component positive,
 // so the result never depends on the eigen-solver's sign.
 Eigen::Vector3d orient_up(Eigen::Vector3d n) {
-    const bool flip = n.z() < 0.0 || (n.z() == 0.0 && (n.x() < 0.0 || (n.x() == 0.0 && n.y() < 0.0)));
+    const bool flip =
+        n.z() < 0.0 || (n.z() == 0.0 && (n.x() < 0.0 || (n.x() == 0.0 && n.y() < 0.0)));
     return flip ? Eigen::Vector3d(-n) : n;
 }
 
@@ -63,8 +64,8 @@ LocalPlane fit_plane(const std::vector<Eigen::Vector3d>& positions,
 // plus p's squared distance to it. A point near a ridge thus takes the plane of a neighbourhood
 // lying on its own side, whose residual carries no bend.
 std::size_t best_plane_for(const std::vector<Eigen::Vector3d>& positions,
-                           const NeighbourLists& neighbours,
-                           const std::vector<LocalPlane>& planes, std::size_t i) {
+                           const NeighbourLists& neighbours, const std::vector<LocalPlane>& planes,
+                           std::size_t i) {
     auto score = [&](std::size_t q) {
         const double offset = (positions[i] - planes[q].centroid).dot(planes[q].normal);
         return planes[q].residual + offset * offset;

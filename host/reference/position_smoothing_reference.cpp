@@ -7,8 +7,8 @@
 namespace lidar_refine::reference {
 
 void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
-                      const std::vector<Eigen::Vector3d>& normals,
-                      const NeighbourLists& neighbours, const PositionSmoothingParams& params,
+                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
+                      const PositionSmoothingParams& params,
                       std::vector<Eigen::Vector3d>& positions_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     positions_out.resize(positions_in.size());
@@ -24,8 +24,8 @@ void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
                 const auto k = static_cast<std::size_t>(*j);
                 const Eigen::Vector3d d = positions_in[k] - p;
                 const Eigen::Vector3d& n_i = normals[k];
-                const double w = spatial_weight(d.norm(), params.sigma_f) *
-                                 g(1.0 - std::abs(n_p.dot(n_i)));
+                const double w =
+                    spatial_weight(d.norm(), params.sigma_f) * g(1.0 - std::abs(n_p.dot(n_i)));
                 const Eigen::Vector3d prediction_offset = d.dot(n_i) * n_i;
                 weighted_offset += w * prediction_offset.dot(n_p);
                 weight_sum += w;

@@ -6,7 +6,7 @@ namespace lidar_refine {
 namespace {
 
 class ReferenceBackend final : public Backend {
-public:
+  public:
     std::string name() const override { return "reference"; }
 
     void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
@@ -68,8 +68,7 @@ public:
                          const NeighbourLists& boundary_neighbours,
                          std::vector<Eigen::Vector3d>& positions_out,
                          std::vector<std::uint8_t>& followed_out) override {
-        reference::follow_interior(before, after, boundary_neighbours, positions_out,
-                                   followed_out);
+        reference::follow_interior(before, after, boundary_neighbours, positions_out, followed_out);
     }
 };
 

@@ -26,8 +26,8 @@ void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
                     std::vector<Eigen::Vector3d>& normals_out);
 
 void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
-                      const std::vector<Eigen::Vector3d>& normals,
-                      const NeighbourLists& neighbours, const PositionSmoothingParams& params,
+                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
+                      const PositionSmoothingParams& params,
                       std::vector<Eigen::Vector3d>& positions_out);
 
 void estimate_boundary_directions(const std::vector<Eigen::Vector3d>& positions,

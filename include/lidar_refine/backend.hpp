@@ -41,16 +41,21 @@ struct BoundaryDetection {
 /// Abstract compute backend. Implementations: make_reference_backend() (serial oracle, double)
 /// and the OpenCL backend (float32 kernels).
 class Backend {
-public:
+  public:
     virtual ~Backend() = default;
 
     /// Short name for reports, e.g. "reference".
     virtual std::string name() const = 0;
 
-    /// SPEC D3: PCA normal of each point over itself and `neighbours` (row i excludes i),
-    /// eigenvector of the smallest eigenvalue, oriented n_z >= 0. Degenerate neighbourhoods:
-    /// a line gives the unit vector perpendicular to it closest to +z; a single location gives
-    /// (0, 0, 1).
+    /// SPEC D3 + docs/decisions.md: two passes. (1) PCA of each point with its `neighbours`
+    /// (row i excludes i): centroid c_i, normal m_i = eigenvector of the smallest eigenvalue
+    /// (oriented n_z >= 0, n_z = 0 resolved by x then y positive), residual e_i = that
+    /// eigenvalue (covariance divided by the count). Degenerate: largest eigenvalue <= 1e-30 m^2
+    /// gives (0, 0, 1); middle <= 1e-12 * largest (a line along d) gives normalise(z - d_z d),
+    /// or normalise(x - d_x d) when |z - d_z d| < 1e-9 (vertical line). (2) normal_i = m_q of the q
+    /// in {i} + row i minimising e_q + <p_i - c_q, m_q>^2 (first minimum wins: i, then row order),
+    /// so a point beside a ridge takes the plane of its own side. Differs from the paper (normals
+    /// given).
     virtual void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
                                   const NeighbourLists& neighbours,
                                   std::vector<Eigen::Vector3d>& normals_out) = 0;
@@ -91,21 +96,26 @@ public:
     /// SPEC 2.4: one Jacobi pass of boundary direction smoothing. `xy_neighbours` is N^B_r(b)
     /// (x-y distance, any block, including b), `block_neighbours` is N^Bs_r(b); empty rows mark
     /// interior points, whose output direction is copied from the input.
-    virtual void smooth_boundary_directions(
-        const std::vector<Eigen::Vector3d>& positions,
-        const std::vector<Eigen::Vector3d>& directions_in, const NeighbourLists& xy_neighbours,
-        const NeighbourLists& block_neighbours, const BoundaryDirectionSmoothingParams& params,
-        std::vector<Eigen::Vector3d>& directions_out) = 0;
+    virtual void smooth_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
+                                            const std::vector<Eigen::Vector3d>& directions_in,
+                                            const NeighbourLists& xy_neighbours,
+                                            const NeighbourLists& block_neighbours,
+                                            const BoundaryDirectionSmoothingParams& params,
+                                            std::vector<Eigen::Vector3d>& directions_out) = 0;
 
     /// SPEC 2.5: one Jacobi pass of boundary position smoothing; b moves along
-    /// normalise(n_b x d_b) only. Lists as in smooth_boundary_directions; points with empty
-    /// rows keep their position.
-    virtual void smooth_boundary_positions(
-        const std::vector<Eigen::Vector3d>& positions_in,
-        const std::vector<Eigen::Vector3d>& normals,
-        const std::vector<Eigen::Vector3d>& directions, const NeighbourLists& xy_neighbours,
-        const NeighbourLists& block_neighbours, const BoundaryPositionSmoothingParams& params,
-        std::vector<Eigen::Vector3d>& positions_out) = 0;
+    /// normalise(n_b x d_b) only. The prediction from b_i projects b onto the line through b_i
+    /// along the bisector of d_b and d_i (x-y part in 2D with f on x-y distance and
+    /// g(1 - |<t_b, t_i>|) of the normalised x-y directions; z part in 3D with f on |dz| and
+    /// g(1 - |<d_b, d_i>|)). Differs from the paper (line along d_i): see docs/decisions.md.
+    /// Lists as in smooth_boundary_directions; points with empty rows keep their position.
+    virtual void smooth_boundary_positions(const std::vector<Eigen::Vector3d>& positions_in,
+                                           const std::vector<Eigen::Vector3d>& normals,
+                                           const std::vector<Eigen::Vector3d>& directions,
+                                           const NeighbourLists& xy_neighbours,
+                                           const NeighbourLists& block_neighbours,
+                                           const BoundaryPositionSmoothingParams& params,
+                                           std::vector<Eigen::Vector3d>& positions_out) = 0;
 
     /// SPEC 2.6 + D8: interior follow-up. `before` / `after` are the positions around one
     /// boundary position pass (interior points equal in both). Row q of `boundary_neighbours`

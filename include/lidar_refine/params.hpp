@@ -88,9 +88,10 @@ struct NormalSmoothingParams {
     /// Influence angle sigma_g, degrees. Default 15 (paper). Valid: (0, 90). Larger values let
     /// normals of neighbouring roof planes blend, rounding ridges.
     double sigma_g_deg = 15.0;
-    /// Jacobi iterations. Default chosen by measurement (docs/results.md). Valid: [0, 100];
-    /// 0 skips the stage.
-    int iterations = 2;
+    /// Jacobi passes. Default 8 (paper: 1): the first count that halves the angle error on a
+    /// plane at noise 0.5 s (docs/decisions.md). Valid: [0, 100]; 0 skips the stage. More passes
+    /// remove more noise at linear cost.
+    int iterations = 8;
 
     void validate() const;
 };
@@ -104,8 +105,10 @@ struct PositionSmoothingParams {
     double sigma_f = 0.0;
     /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90).
     double sigma_g_deg = 15.0;
-    /// Jacobi iterations. Default chosen by measurement. Valid: [0, 100]; 0 skips the stage.
-    int iterations = 2;
+    /// Jacobi passes. Default 8 (paper: 1): the first count that halves the interior error on
+    /// the paper's Fig. 3, 9 and 10 scenes (docs/decisions.md). Valid: [0, 100]; 0 skips the
+    /// stage. More passes remove more noise at linear cost.
+    int iterations = 8;
 
     void validate() const;
 };
@@ -129,14 +132,17 @@ struct BoundaryDirectionSmoothingParams {
     /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90). Larger values smooth
     /// directions across corners.
     double sigma_g_deg = 15.0;
-    /// Jacobi iterations. Default chosen by measurement. Valid: [0, 100]; 0 skips the stage.
+    /// Jacobi passes. Default 2 (paper: 1; more changed nothing measurable, docs/decisions.md).
+    /// Valid: [0, 100]; 0 skips the stage.
     int iterations = 2;
 
     void validate() const;
 };
 
 /// Boundary position smoothing (SPEC 2.5): b moves in its tangent plane, perpendicular to d_b,
-/// towards the bilateral average of its projections onto the neighbours' boundary lines.
+/// towards the bilateral average of its projections onto lines through the neighbours.
+/// Differs from the paper: the line through b_i runs along the bisector of d_b and d_i, not
+/// d_i, which keeps curved boundaries in place (docs/decisions.md).
 struct BoundaryPositionSmoothingParams {
     /// Neighbourhood radius r (x-y distance), metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
@@ -144,9 +150,10 @@ struct BoundaryPositionSmoothingParams {
     double sigma_f = 0.0;
     /// Influence angle sigma_g, degrees. Default 15. Valid: (0, 90).
     double sigma_g_deg = 15.0;
-    /// Jacobi iterations, each followed by the interior follow-up. Default chosen by
-    /// measurement. Valid: [0, 100]; 0 skips the stage.
-    int iterations = 2;
+    /// Jacobi passes, each followed by the interior follow-up. Default 4 (paper: 1): best at
+    /// 100% noise on Fig. 9 (docs/decisions.md). Valid: [0, 100]; 0 skips the stage. More passes
+    /// straighten noisy edges further but let the labelled envelope's wander through.
+    int iterations = 4;
 
     void validate() const;
 };
@@ -181,6 +188,14 @@ struct UpsamplingParams {
     double sigma_g_deg = 15.0;
     /// Insertions per point at most (D10). Default 32. Valid: [1, 1024].
     int max_insertions_per_point = 32;
+    /// Closest a point inserted by interior gap filling may come to an existing point, as a
+    /// fraction of gamma: an end point whose base point lies nearer is skipped like one whose
+    /// projection prefers n_q. Dimensionless, default 0.7 (docs/decisions.md, "Interior gap
+    /// filling": without it a lattice whose neighbours sit a few degrees off 90 degrees opens
+    /// gaps just above theta_c and is filled to about gamma / 2); 0 = the paper's rule. Valid:
+    /// [0, 1). Larger values insert fewer points; above 1/sqrt(2) a lattice of spacing
+    /// sqrt(2) gamma is filled at its cell centres instead of its edge midpoints.
+    double min_separation = 0.7;
 
     void validate() const;
 };

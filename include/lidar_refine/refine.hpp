@@ -22,10 +22,10 @@ namespace lidar_refine {
 
 /// Result of the spacing estimate (SPEC D2).
 struct SpacingEstimate {
-    double spacing = 0.0;         ///< s = sqrt(area / distinct_count), metres; 0 if undefined
-    double area = 0.0;            ///< occupied x-y area, square metres
-    std::size_t duplicates = 0;   ///< points whose position equals an earlier point's exactly
-    std::size_t distinct = 0;     ///< point count minus duplicates
+    double spacing = 0.0;        ///< s = sqrt(area / distinct_count), metres; 0 if undefined
+    double area = 0.0;           ///< occupied x-y area, square metres
+    std::size_t duplicates = 0;  ///< points whose position equals an earlier point's exactly
+    std::size_t distinct = 0;    ///< point count minus duplicates
 };
 
 /// SPEC D2: s = sqrt(A / N) with A the area of the occupied cells of an x-y grid of width
@@ -35,8 +35,10 @@ struct SpacingEstimate {
 /// returned as the spacing (duplicates are still counted). Does not depend on point order.
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params);
 
-/// SPEC D3: fills cloud.normals by PCA over the k nearest points, or N_r(p) when larger.
-/// params must be resolved. Replaces existing normals.
+/// SPEC D3: fills cloud.normals by PCA over the k nearest points (N_r(p) when larger); each
+/// point then takes the PCA plane of itself or a neighbour that fits it best, so ridges stay
+/// sharp (differs from SPEC D3, docs/decisions.md). params must be resolved. Replaces existing
+/// normals. Throws InvalidParameter for unresolved or out-of-range params.
 void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend);
 
 /// SPEC D4: fills cloud.roof_blocks with connected components of "q in N_r(p) and
@@ -44,9 +46,10 @@ void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& ba
 /// (x, y, z) position, so they do not depend on point order. Returns the block count.
 std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params);
 
-/// SPEC section 1 + D5 (+ the robust test of docs/decisions.md): fills cloud.labels with
-/// kBoundary / kInterior for every point and returns the per-point statistics. Needs normals
-/// (throws InputError without them).
+/// SPEC section 1 + D5: fills cloud.labels with kBoundary / kInterior for every point and
+/// returns the per-point statistics. Differs from the paper: the neighbourhood holds at least
+/// params.min_neighbours points (within params.max_radius), docs/decisions.md. Needs normals
+/// (throws InputError without them) and resolved params (InvalidParameter).
 BoundaryDetection detect_boundary(PointCloud& cloud, const BoundaryParams& params,
                                   Backend& backend);
 
@@ -84,26 +87,26 @@ BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
 
 /// One stage of a report.
 struct StageReport {
-    std::string name;          ///< e.g. "normal_smoothing"
-    double seconds = 0.0;      ///< wall-clock time of the stage, lists included
-    int iterations = 0;        ///< passes run (1 for single-pass stages, 0 when skipped)
-    std::size_t points = 0;    ///< points the stage works on
-    std::size_t changed = 0;   ///< points labelled boundary, moved or followed, per stage
+    std::string name;         ///< e.g. "normal_smoothing"
+    double seconds = 0.0;     ///< wall-clock time of the stage, lists included
+    int iterations = 0;       ///< passes run (1 for single-pass stages, 0 when skipped)
+    std::size_t points = 0;   ///< points the stage works on
+    std::size_t changed = 0;  ///< points labelled boundary, moved or followed, per stage
 };
 
 /// What smooth_point_cloud did; the CLI's JSON report is filled from it.
 struct SmoothingReport {
-    std::string backend;                ///< Backend::name()
+    std::string backend;  ///< Backend::name()
     std::size_t point_count = 0;
-    double spacing = 0.0;               ///< s used, metres
-    bool spacing_estimated = false;     ///< true when s came from estimate_spacing
-    std::size_t duplicates = 0;         ///< exact duplicate positions
-    bool normals_estimated = false;     ///< true when the input had no normals
+    double spacing = 0.0;            ///< s used, metres
+    bool spacing_estimated = false;  ///< true when s came from estimate_spacing
+    std::size_t duplicates = 0;      ///< exact duplicate positions
+    bool normals_estimated = false;  ///< true when the input had no normals
     std::size_t roof_blocks = 0;
     std::size_t boundary_points = 0;
     std::size_t boundary_moved = 0;
     std::size_t interior_followed = 0;
-    std::vector<StageReport> stages;    ///< in execution order
+    std::vector<StageReport> stages;  ///< in execution order
     double total_seconds = 0.0;
 };
 
@@ -115,8 +118,8 @@ struct SmoothingReport {
 /// (InvalidParameter). A cloud with spacing 0 (fewer than 2 distinct points) only gets default
 /// normals (0, 0, 1), roof block 0 and boundary labels. `progress` receives each stage's name
 /// with fraction 0 and 1.
-SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params,
-                                   Backend& backend, const ProgressSink& progress = {},
+SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params, Backend& backend,
+                                   const ProgressSink& progress = {},
                                    std::vector<Eigen::Vector3d>* boundary_directions = nullptr);
 
 }  // namespace lidar_refine

@@ -1,0 +1,140 @@
+// SPEC 3.3: feature enhancing (paper section 5.3). A point is next to a feature when filtering
+// its neighbourhood to "the same smooth surface" opens a gap the whole neighbourhood does not
+// have: for interior points the same-normal interior neighbours (a ridge or a rim beyond), for
+// boundary points the same-direction boundary neighbours (a corner beyond). Both sets are found
+// before anything is inserted, then filled at the finer radius gamma_e in index order; an
+// inserted point joins its set when it passes the same test. docs/decisions.md ("Feature
+// enhancing") gives the measurements behind each choice.
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include "reference/upsampling_reference.hpp"
+
+namespace lidar_refine::reference {
+namespace {
+
+constexpr double kCoincidentFraction = 1e-9;
+
+class FeatureDetector {
+  public:
+    FeatureDetector(const InsertionState& state, double radius, double sigma_g, double theta_c)
+        : state_(state),
+          radius_(radius),
+          cos_sigma_g_(std::cos(sigma_g)),
+          theta_c_(theta_c),
+          cos_half_angle_(std::cos(theta_c / 2.0)),
+          coincident_sq_(std::pow(kCoincidentFraction * radius, 2)) {}
+
+    // Interior p: N^sn_gamma(p) keeps the interior neighbours with 1 - <n_p, n_i> <
+    // 1 - cos sigma_g. p is near a feature when that set's largest angular gap exceeds both
+    // theta_c and the largest gap of the whole N_gamma(p): a gap that sampling left open (one
+    // the regular up-sampling could not close) is not a feature.
+    bool near_surface_feature(std::size_t p) {
+        const Eigen::Vector3d centre = state_.positions()[p];
+        const Eigen::Vector3d normal = state_.normals()[p];
+        if (!is_unit(normal)) return false;
+        state_.neighbours(centre, radius_, found_);
+        all_.clear();
+        similar_.clear();
+        for (const Neighbour& nb : found_) {
+            if (nb.index == p) continue;
+            all_.push_back(nb);
+            const bool interior = !is_boundary(state_.cloud().labels[nb.index]);
+            if (interior && 1.0 - normal.dot(state_.normals()[nb.index]) < 1.0 - cos_sigma_g_) {
+                similar_.push_back(nb);
+            }
+        }
+        const TangentFrame frame = tangent_frame(normal);
+        gaps_.compute(centre, frame, state_.positions(), similar_, coincident_sq_);
+        const double filtered = gaps_.largest();
+        if (!(filtered > theta_c_ + kGapTolerance)) return false;
+        gaps_.compute(centre, frame, state_.positions(), all_, coincident_sq_);
+        return filtered > gaps_.largest() + kGapTolerance;
+    }
+
+    // Boundary b, in 1D: some side (+d_b or -d_b) has a same-block boundary neighbour within
+    // gamma but none whose direction is within sigma_g of d_b (sign-free): the line turns there.
+    bool near_line_feature(std::size_t b) {
+        const Eigen::Vector3d centre = state_.positions()[b];
+        const Eigen::Vector3d direction = state_.directions()[b];
+        if (!is_unit(direction)) return false;
+        state_.boundary_neighbours(centre, radius_, state_.cloud().roof_blocks[b], found_);
+        bool any[2] = {false, false}, similar[2] = {false, false};
+        for (const Neighbour& nb : found_) {
+            if (nb.index == b || nb.distance_sq <= coincident_sq_) continue;
+            const Eigen::Vector3d offset = state_.positions()[nb.index] - centre;
+            const bool same =
+                1.0 - std::abs(direction.dot(state_.directions()[nb.index])) < 1.0 - cos_sigma_g_;
+            for (int side = 0; side < 2; ++side) {
+                if (!on_side(offset, direction, side == 0 ? 1 : -1, cos_half_angle_)) continue;
+                any[side] = true;
+                similar[side] = similar[side] || same;
+            }
+        }
+        return (any[0] && !similar[0]) || (any[1] && !similar[1]);
+    }
+
+  private:
+    const InsertionState& state_;
+    double radius_, cos_sigma_g_, theta_c_, cos_half_angle_, coincident_sq_;
+    std::vector<Neighbour> found_, all_, similar_;
+    AngularGaps gaps_;
+};
+
+// Fills around every queued point with `filler`; points it inserts that pass `test` are
+// queued behind.
+template <class Filler, class Test>
+void fill_queue(InsertionState& state, std::deque<std::size_t> queue, Filler& filler, Test&& test,
+                PassCounts& counts) {
+    while (!queue.empty()) {
+        const std::size_t f = queue.front();
+        queue.pop_front();
+        const std::size_t before = state.size();
+        filler.fill(f, counts);
+        for (std::size_t i = before; i < state.size(); ++i) {
+            if (test(i)) queue.push_back(i);
+        }
+    }
+}
+
+}  // namespace
+
+FeatureCounts enhance_features(InsertionState& state, double detect_radius, double sigma_g,
+                               const GapFillParams& interior, const GapFillParams& boundary) {
+    using Clock = std::chrono::steady_clock;
+    const auto detect_start = Clock::now();
+    FeatureCounts counts;
+    FeatureDetector surface_test(state, detect_radius, sigma_g, interior.theta_c);
+    FeatureDetector line_test(state, detect_radius, sigma_g, boundary.theta_c);
+    std::deque<std::size_t> surface_features, line_features;
+    const std::size_t start = state.size();
+    for (std::size_t p = 0; p < start; ++p) {
+        if (is_boundary(state.cloud().labels[p])) {
+            if (line_test.near_line_feature(p)) line_features.push_back(p);
+        } else if (surface_test.near_surface_feature(p)) {
+            surface_features.push_back(p);
+        }
+    }
+    counts.interior_features = surface_features.size();
+    counts.boundary_features = line_features.size();
+
+    const auto surface_start = Clock::now();
+    counts.detection_seconds = std::chrono::duration<double>(surface_start - detect_start).count();
+
+    SurfaceGapFiller surface(state, interior);
+    fill_queue(
+        state, std::move(surface_features), surface,
+        [&](std::size_t i) { return surface_test.near_surface_feature(i); }, counts.interior);
+    const auto line_start = Clock::now();
+    counts.interior_seconds = std::chrono::duration<double>(line_start - surface_start).count();
+    LineGapFiller line(state, boundary);
+    fill_queue(
+        state, std::move(line_features), line,
+        [&](std::size_t i) { return line_test.near_line_feature(i); }, counts.boundary);
+    counts.boundary_seconds = std::chrono::duration<double>(Clock::now() - line_start).count();
+    return counts;
+}
+
+}  // namespace lidar_refine::reference
