@@ -33,24 +33,35 @@ std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Eigen::Vector3
 // overstates small roofs by up to 13%, 0.5 understates them by up to 20%.
 constexpr double kOutlineCellWeight = 0.75;
 
-// Area of the occupied cells of width `cell` whose grid starts at `low`.
+// Relative change of s that ends the fixed-point iteration, and the most iterations run.
+constexpr double kSpacingTolerance = 1e-4;
+constexpr int kMaxSpacingIterations = 50;
+
+// Area of the occupied cells of width `cell` whose grid starts at `low`. Cells are packed into
+// one 64-bit key (column-major: x in the high half) so that a plain integer sort dedups them and
+// the y-neighbours of a cell sit next to it in the sorted order.
 double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& low,
                      double cell) {
-    std::vector<std::pair<std::int64_t, std::int64_t>> cells;
-    cells.reserve(points.size());
-    for (const Eigen::Vector3d& p : points) {
-        cells.emplace_back(static_cast<std::int64_t>(std::floor((p.x() - low.x()) / cell)),
-                           static_cast<std::int64_t>(std::floor((p.y() - low.y()) / cell)));
+    std::vector<std::uint64_t> keys(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto cx = static_cast<std::uint64_t>(std::floor((points[i].x() - low.x()) / cell));
+        const auto cy = static_cast<std::uint64_t>(std::floor((points[i].y() - low.y()) / cell));
+        keys[i] = (cx << 32) | cy;
     }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    auto occupied = [&](std::int64_t cx, std::int64_t cy) {
-        return std::binary_search(cells.begin(), cells.end(), std::make_pair(cx, cy));
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    auto occupied = [&](std::uint64_t key) {
+        return std::binary_search(keys.begin(), keys.end(), key);
     };
+    constexpr std::uint64_t kColumn = std::uint64_t{1} << 32;
     double weighted = 0.0;
-    for (const auto& [cx, cy] : cells) {
-        const bool inner = occupied(cx - 1, cy) && occupied(cx + 1, cy) && occupied(cx, cy - 1) &&
-                           occupied(cx, cy + 1);
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::uint64_t key = keys[k];
+        // In column or row 0, key - 1 or key - kColumn wraps to a key no cell has, so the cell
+        // counts as outline, which it is.
+        const bool below = k > 0 && keys[k - 1] == key - 1;
+        const bool above = k + 1 < keys.size() && keys[k + 1] == key + 1;
+        const bool inner = below && above && occupied(key - kColumn) && occupied(key + kColumn);
         weighted += inner ? 1.0 : kOutlineCellWeight;
     }
     return weighted * cell * cell;
@@ -90,7 +101,7 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     // jump with the alignment of the grid to the roof's edges.
     double s = std::sqrt(box_area / count);
     double area = box_area;
-    for (int iteration = 0; iteration < 50; ++iteration) {
+    for (int iteration = 0; iteration < kMaxSpacingIterations; ++iteration) {
         const double cell = params.cell_factor * s;
         area = 0.0;
         for (int shift = 0; shift < 4; ++shift) {
@@ -98,7 +109,10 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
             area += 0.25 * occupied_area(points, low.head<2>() - offset * cell, cell);
         }
         const double next = std::sqrt(area / count);
-        const bool converged = std::abs(next - s) <= 1e-9 * s;
+        // The occupied area is a step function of the cell width, so the iteration may cycle
+        // between values a few 1e-5 apart instead of converging exactly; a change below
+        // kSpacingTolerance is far inside the estimate's own accuracy (a few percent).
+        const bool converged = std::abs(next - s) <= kSpacingTolerance * s;
         s = next;
         if (converged) break;
     }
