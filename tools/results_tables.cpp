@@ -37,6 +37,7 @@ lr::SyntheticScene make(const Case& c, int seed) {
 }
 
 struct Run {
+    double spacing = 0;                      // s the run used, metres
     lr::SceneMetrics before, after;          // labels of the run on both
     lr::SceneMetrics all_before, all_after;  // every point counted as interior
     double edge_before = 0, edge_after = 0, hole_before = 0, hole_after = 0;  // square-hole only
@@ -46,10 +47,11 @@ Run run(const Case& c, const lr::RefineParams& params, int seed) {
     const lr::SyntheticScene scene = make(c, seed);
     lr::PointCloud cloud = scene.cloud;
     auto backend = lr::make_reference_backend();
-    lr::smooth_point_cloud(cloud, params, *backend);
+    const lr::SmoothingReport report = lr::smooth_point_cloud(cloud, params, *backend);
     lr::PointCloud before = scene.cloud;
     before.labels = cloud.labels;
     Run r;
+    r.spacing = report.spacing;
     const double s = scene.nominal_spacing;
     r.before = lr::evaluate_scene(*scene.truth, before, s);
     r.after = lr::evaluate_scene(*scene.truth, cloud, s);
@@ -126,24 +128,47 @@ void table1(double sigma_per_fraction, const char* title) {
     }
 }
 
-void table2() {
-    std::printf(
-        "\n### Table 2 (Fig. 10): wedge, noise 1%% of the bounding-box diagonal "
-        "(0.89 m), all points\n\n");
-    std::printf(
-        "| Data set | points | s (m) | Original MD (m) | Refined MD (m) | Original SD (m) "
-        "| Refined SD (m) |\n|---|---|---|---|---|---|---|\n");
+// Fig. 10's one parameter set ("Same parameters are applied"): the spacing estimate_spacing
+// gives on the 5% wedge of the same seed, used for all three densities (docs/decisions.md,
+// "Fig. 10: one parameter set for all densities").
+double fig10_shared_spacing(int seed) {
+    const lr::SyntheticScene sparsest = make(Case{"wedge", -1.0, 0.05}, seed);
+    return lr::estimate_spacing(sparsest.cloud, lr::SpacingParams{}).spacing;
+}
+
+// One row set of Table 2: every density with the shared spacing, or with its own estimate
+// (the default a user gets without --spacing).
+void table2_rows(bool shared) {
     for (const double keep : {1.0, 0.2, 0.05}) {
         const Case c{"wedge", -1.0, keep};
-        const std::vector<Run> rs = runs(c, lr::RefineParams{});
-        std::printf("| %d%% | %zu | %.2f | %.4f | %.4f | %.4f | %.4f |\n",
-                    static_cast<int>(100 * keep), rs.front().before.point_count,
-                    0.5 / std::sqrt(keep),
+        std::vector<Run> rs;
+        for (int seed = 1; seed <= kSeeds; ++seed) {
+            lr::RefineParams params;
+            if (shared) params.spacing.spacing = fig10_shared_spacing(seed);
+            rs.push_back(run(c, params, seed));
+        }
+        std::printf("| %d%%, %s | %zu | %.2f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f |\n",
+                    static_cast<int>(100 * keep), shared ? "shared s" : "own s (default)",
+                    rs.front().before.point_count, mean(rs, [](const Run& r) { return r.spacing; }),
                     mean(rs, [](const Run& r) { return r.all_before.interior_mean; }),
                     mean(rs, [](const Run& r) { return r.all_after.interior_mean; }),
                     mean(rs, [](const Run& r) { return r.all_before.interior_stddev; }),
-                    mean(rs, [](const Run& r) { return r.all_after.interior_stddev; }));
+                    mean(rs, [](const Run& r) { return r.all_after.interior_stddev; }),
+                    mean(rs, [](const Run& r) { return r.before.interior_mean; }),
+                    mean(rs, [](const Run& r) { return r.after.interior_mean; }));
     }
+}
+
+void table2() {
+    std::printf(
+        "\n### Table 2 (Fig. 10): wedge, noise 1%% of the bounding-box diagonal "
+        "(0.89 m)\n\n");
+    std::printf(
+        "| Data set | points | s used (m) | Original MD (m) | Refined MD (m) | Original SD (m) "
+        "| Refined SD (m) | Interior MD, original (m) | Interior MD, refined (m) |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
+    table2_rows(true);
+    table2_rows(false);
 }
 
 void interior_sweep() {
