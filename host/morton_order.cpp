@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "lidar_refine/error.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -53,8 +56,46 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3d>& posi
 
 std::vector<std::uint32_t> invert_permutation(const std::vector<std::uint32_t>& order) {
     std::vector<std::uint32_t> inverse(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) inverse[order[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < order.size(); ++k)
+        inverse[order[k]] = static_cast<std::uint32_t>(k);
     return inverse;
+}
+
+namespace {
+
+template <class T>
+void apply_order(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+    if (values.size() != order.size()) return;  // an absent (empty) optional array
+    std::vector<T> sorted(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = values[order[k]];
+    values.swap(sorted);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> sort_along_morton_curve(PointCloud& cloud) {
+    if (cloud.original_count != cloud.size()) {
+        throw InputError("morton: the cloud holds " +
+                         std::to_string(cloud.size() - cloud.original_count) +
+                         " inserted points; sort before up-sampling");
+    }
+    std::vector<std::uint32_t> order = morton_order(cloud.positions);
+    apply_order(cloud.positions, order);
+    apply_order(cloud.normals, order);
+    apply_order(cloud.labels, order);
+    apply_order(cloud.roof_blocks, order);
+    apply_order(cloud.classification, order);
+    apply_order(cloud.source_index, order);
+    return order;
+}
+
+void restore_input_order(PointCloud& cloud, const std::vector<std::uint32_t>& order) {
+    restore_input_order(cloud.positions, order);
+    restore_input_order(cloud.normals, order);
+    restore_input_order(cloud.labels, order);
+    restore_input_order(cloud.roof_blocks, order);
+    restore_input_order(cloud.classification, order);
+    restore_input_order(cloud.source_index, order);
 }
 
 }  // namespace lidar_refine

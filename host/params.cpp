@@ -131,6 +131,9 @@ void UpsamplingParams::validate() const {
 
 void FeatureEnhanceParams::validate() const {
     check_derived_length("enhance.gamma_enhance", gamma_enhance);
+    if (!std::isfinite(min_separation) || min_separation < 0.0 || min_separation >= 1.0) {
+        reject("enhance.min_separation", min_separation, "[0, 1)");
+    }
 }
 
 void RefineParams::validate() const {

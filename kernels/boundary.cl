@@ -4,14 +4,15 @@
  * For point p: candidates are CSR row i, sorted by distance, excluding p; the first
  * radius_counts[i] lie within r (decided by the host in double). A candidate is kept unless
  * |z_j - z_p| > h or it coincides with p in the tangent plane (|q|^2 <= coincident_sq). The
- * neighbourhood is the kept candidates within r, or the min_neighbours first kept ones, which
- * ever are more. Projections q = (<d, u>, <d, v>) use the tangent frame of SPEC section 1
- * (u = the x-axis projected onto the plane, the y-axis where |n_x| > 0.9; v = n x u).
- * Outputs per point: the largest circular gap between the sorted angles atan2(q) (2 pi with fewer
- * than 2 neighbours), the centroid offset |sum q| / sum |q| (0 without neighbours), the kept
- * neighbourhood size, and the flag: boundary when that size < 3 or (gap > theta_c and, if
- * centroid_threshold > 0, offset > centroid_threshold). Gaps within LR_GAP_TIE_MARGIN above theta_c count as ties
- * (shared_types.h), so exact-arithmetic ties of regular grids do not flip on float rounding.
+ * neighbourhood is the kept candidates within r, or the min_neighbours first kept ones,
+ * whichever are more (one pass over the row, stopping as soon as that is decided). Projections q =
+ * (<d, u>, <d, v>) use the tangent frame of SPEC section 1 (u = the x-axis projected onto the
+ * plane, the y-axis where |n_x| > 0.9; v = n x u). Outputs per point: the largest circular gap
+ * between the sorted angles atan2(q) (2 pi with fewer than 2 neighbours), the centroid offset |sum
+ * q| / sum |q| (0 without neighbours), the kept neighbourhood size, and the flag: boundary when
+ * that size < 3 or (gap > theta_c and, if centroid_threshold > 0, offset > centroid_threshold).
+ * Gaps within LR_GAP_TIE_MARGIN above theta_c count as ties (shared_types.h), so exact-arithmetic
+ * ties of regular grids do not flip on float rounding.
  *
  * Private memory: up to LR_BOUNDARY_SORT_CAP angles are insertion-sorted in a private array;
  * with more neighbours an exact O(k^2) successor search recomputes angles and stores none.
@@ -47,12 +48,12 @@ float largest_gap_unsorted(__global const float* positions, int stride, int i,
     float2 qa, qb;
     for (int a = 0, ka = 0; ka < used; ++a) {
         if (!project(positions, stride, i, row[a], f, &qa)) continue;
-        const float angle_a = atan2(qa.y, qa.x);
+        const float angle_a = lr_atan2(qa.y, qa.x);
         float successor = kTwoPi;
         for (int b = 0, kb = 0; kb < used && b < row_length; ++b) {
             if (!project(positions, stride, i, row[b], f, &qb)) continue;
             if (kb++ == ka) continue;
-            float diff = atan2(qb.y, qb.x) - angle_a;
+            float diff = lr_atan2(qb.y, qb.x) - angle_a;
             if (diff <= 0.0f) diff += kTwoPi;
             successor = fmin(successor, diff);
         }
@@ -67,9 +68,8 @@ __kernel void boundary(__global const float* positions, const int stride, const 
                        __global const int* indices, __global const int* radius_counts,
                        const float height_tolerance, const float coincident_sq,
                        const int min_neighbours, const float theta_c,
-                       const float centroid_threshold, __global uchar* flags,
-                       __global float* gaps, __global float* centroid_offsets,
-                       __global int* kept_counts) {
+                       const float centroid_threshold, __global uchar* flags, __global float* gaps,
+                       __global float* centroid_offsets, __global int* kept_counts) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const float3 n = lr_load3(normals, stride, i);
@@ -82,29 +82,25 @@ __kernel void boundary(__global const float* positions, const int stride, const 
     __global const int* row = indices + offsets[i];
     const int row_length = offsets[i + 1] - offsets[i];
 
-    int kept = 0, within = 0;
-    float2 q;
-    for (int k = 0; k < row_length; ++k) {
-        if (!project(positions, stride, i, row[k], f, &q)) continue;
-        ++kept;
-        if (k < radius_counts[i]) within = kept;
-    }
-    const int used = max(within, min(min_neighbours, kept));
-
+    /* The neighbourhood is the first `used` kept candidates, used = max(within, min(m, kept
+     * overall)): one pass that stops once the radius prefix is done and m are kept finds it. */
+    const int radius_count = radius_counts[i];
     float angles[LR_BOUNDARY_SORT_CAP];
     float2 centroid = (float2)(0.0f);
     float distance_sum = 0.0f;
-    for (int k = 0, m = 0; m < used; ++k) {
+    float2 q;
+    int used = 0;
+    for (int k = 0; k < row_length && (k < radius_count || used < min_neighbours); ++k) {
         if (!project(positions, stride, i, row[k], f, &q)) continue;
         centroid += q;
         distance_sum += sqrt(lr_dot2(q, q));
-        if (used <= LR_BOUNDARY_SORT_CAP) {
-            const float angle = atan2(q.y, q.x);
-            int slot = m;
+        if (used < LR_BOUNDARY_SORT_CAP) {
+            const float angle = lr_atan2(q.y, q.x);
+            int slot = used;
             for (; slot > 0 && angles[slot - 1] > angle; --slot) angles[slot] = angles[slot - 1];
             angles[slot] = angle;
         }
-        ++m;
+        ++used;
     }
 
     float gap = kTwoPi;

@@ -18,9 +18,9 @@ float3 canonical_sign(float3 d) {
     return first < 0.0f ? -d : d;
 }
 
-__kernel void boundary_direction(__global const float* positions, const int stride,
-                                 const int count, __global const int* offsets,
-                                 __global const int* indices, __global float* directions) {
+__kernel void boundary_direction(__global const float* positions, const int stride, const int count,
+                                 __global const int* offsets, __global const int* indices,
+                                 __global float* directions) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const int begin = offsets[i];

@@ -16,12 +16,14 @@
  */
 #include "common.clh"
 
-__kernel void boundary_direction_smoothing(
-    __global const float* positions, const int stride, const int count,
-    __global const float* directions_in, __global const int* xy_offsets,
-    __global const int* xy_indices, __global const int* block_offsets,
-    __global const int* block_indices, const float inv_sigma_f_sq, const float inv_g_scale,
-    __global float* directions_out) {
+__kernel void boundary_direction_smoothing(__global const float* positions, const int stride,
+                                           const int count, __global const float* directions_in,
+                                           __global const int* xy_offsets,
+                                           __global const int* xy_indices,
+                                           __global const int* block_offsets,
+                                           __global const int* block_indices,
+                                           const float inv_sigma_f_sq, const float inv_g_scale,
+                                           __global float* directions_out) {
     const int b = (int)get_global_id(0);
     if (b >= count) return;
     const float3 d_b = lr_load3(directions_in, stride, b);

@@ -13,11 +13,10 @@
  */
 #include "common.clh"
 
-__kernel void normal_smoothing(__global const float* positions, const int stride,
-                               const int count, __global const float* normals_in,
-                               __global const int* offsets, __global const int* indices,
-                               const float inv_sigma_f_sq, const float inv_g_scale,
-                               __global float* normals_out) {
+__kernel void normal_smoothing(__global const float* positions, const int stride, const int count,
+                               __global const float* normals_in, __global const int* offsets,
+                               __global const int* indices, const float inv_sigma_f_sq,
+                               const float inv_g_scale, __global float* normals_out) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const float3 n_p = lr_load3(normals_in, stride, i);

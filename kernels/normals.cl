@@ -1,18 +1,22 @@
-/* normals: PCA normal of every point (SPEC D3).
+/* normals: PCA plane of every point, the first pass of the normal estimation (SPEC D3).
  *
  * Point i's neighbourhood is i itself and CSR row i (which excludes i). The covariance of the
- * neighbourhood about its centroid is diagonalised in-kernel (eigen3.clh); the normal is the
- * unit eigenvector of the smallest eigenvalue, oriented n_z >= 0, and a horizontal normal gets
- * its first non-zero x-y component positive. Degenerate neighbourhoods: a single location gives
- * (0, 0, 1); collinear points (middle eigenvalue <= kLineRatio * largest, the float resolution
- * of the covariance) give the unit vector perpendicular to the line closest to +z.
+ * neighbourhood about its centroid is diagonalised in-kernel (eigen3.clh); the plane normal is
+ * the unit eigenvector of the smallest eigenvalue, oriented n_z >= 0, and a horizontal normal
+ * gets its first non-zero x-y component positive. Degenerate neighbourhoods: a single location
+ * gives (0, 0, 1); collinear points (middle eigenvalue <= kLineRatio * largest, the float
+ * resolution of the covariance) give the unit vector perpendicular to the line closest to +z.
+ * The plane's residual is the smallest eigenvalue (mean squared distance to the plane, >= 0).
+ * best_plane.cl then gives each point the best fitting plane of itself or a neighbour.
  *
  * NDRange: 1D, one work-item per point; global size >= count, extra work-items return.
  * Buffers (stride >= count, see common.clh):
- *   positions  float[6 * stride]  hi/lo position field, metres, local frame
- *   offsets    int[count + 1]     CSR row starts into indices
+ *   positions  float[6 * stride]   hi/lo position field, metres, local frame
+ *   offsets    int[count + 1]      CSR row starts into indices
  *   indices    int[offsets[count]] neighbour ids
- *   normals    float[3 * stride]  output unit normals
+ *   normals    float[3 * stride]   output plane normals, unit length
+ *   centroids  float[3 * stride]   output plane centroid minus the point, metres
+ *   residuals  float[count]        output smallest eigenvalue, square metres
  */
 #include "eigen3.clh"
 
@@ -32,13 +36,14 @@ float3 orient_up(float3 n) {
 
 __kernel void normals(__global const float* positions, const int stride, const int count,
                       __global const int* offsets, __global const int* indices,
-                      __global float* normals_out) {
+                      __global float* normals_out, __global float* centroids,
+                      __global float* residuals) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const int begin = offsets[i];
     const int end = offsets[i + 1];
     float a[9];
-    lr_row_covariance(positions, stride, i, indices, begin, end, true, a);
+    const float3 mean = lr_row_covariance(positions, stride, i, indices, begin, end, true, a);
 
     float v[9];
     lr_eigen_symmetric3(a, v);
@@ -54,4 +59,6 @@ __kernel void normals(__global const float* positions, const int stride, const i
         n = orient_up(lr_normalise3_or_zero(lr_eigen_vector(v, smallest)));
     }
     lr_store3(normals_out, stride, i, n);
+    lr_store3(centroids, stride, i, mean);
+    residuals[i] = fmax(a[4 * smallest], 0.0f);
 }

@@ -15,11 +15,10 @@
  */
 #include "common.clh"
 
-__kernel void position_smoothing(__global const float* positions, const int stride,
-                                 const int count, __global const float* normals,
-                                 __global const int* offsets, __global const int* indices,
-                                 const float inv_sigma_f_sq, const float inv_g_scale,
-                                 __global float* moves) {
+__kernel void position_smoothing(__global const float* positions, const int stride, const int count,
+                                 __global const float* normals, __global const int* offsets,
+                                 __global const int* indices, const float inv_sigma_f_sq,
+                                 const float inv_g_scale, __global float* moves) {
     const int i = (int)get_global_id(0);
     if (i >= count) return;
     const float3 n_p = lr_load3(normals, stride, i);

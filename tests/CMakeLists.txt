@@ -26,8 +26,14 @@ function(lidar_refine_test name)
     if(name MATCHES "cli")
         add_dependencies(${name} lidar-refine)
     endif()
+    # A list of labels must reach set_tests_properties as one value. gtest_discover_tests (CMake
+    # 3.25) expands PROPERTIES unquoted several times on the way (its include file, then
+    # GoogleTestAddTests.cmake), each eating a level of escaping, so the separators need this
+    # many backslashes; with fewer, only the first label is set and `ctest -L equivalence`
+    # finds nothing.
+    string(REPLACE ";" "\\\\\\\\\\\\\\;" labels "${ARG_LABELS}")
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                         PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+                         PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
 # Each test file registers here with its labels; a file that exists but is not listed is

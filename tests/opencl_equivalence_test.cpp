@@ -12,7 +12,12 @@
 //   so 0.05 degrees covers gaps down to about 1e-3 of the largest eigenvalue. Directions are
 //   compared as lines (sign-free, SPEC 2.3). Normals are compared as vectors, except that a
 //   normal with |n_z| < 1e-4 in the reference is compared as a line: its orientation rule
-//   (n_z >= 0) is a decision on a value within rounding of its threshold.
+//   (n_z >= 0) is a decision on a value within rounding of its threshold. The normal estimation
+//   also decides: each point takes the best fitting plane among its own and its neighbours'
+//   (lowest residual + squared distance). Where a rival plane with a different normal scores
+//   within 1e-5 s^2 of the winner (float32 scores carry about 1e-7 s^2; exact ties are common
+//   on the symmetric ridges of the synthetic roofs), the choice is a tie and the point is
+//   excluded by rule; the test computes that statistic itself in double.
 // - Boundary labels identical, except points whose decision statistic lies within 1e-4 of its
 //   threshold as the reference reports it (BoundaryDetection): largest gap within 1e-4 rad of
 //   theta_c, or centroid offset within 1e-4 of its threshold when that test is on. The float
@@ -45,7 +50,8 @@ using testing::NamedCloud;
 
 constexpr double kPositionTolerance = 1e-4;  // times the spacing s
 constexpr double kAngleToleranceDeg = 0.05;
-constexpr double kDecisionBand = 1e-4;       // radians (gap), or dimensionless (centroid)
+constexpr double kDecisionBand = 1e-4;    // radians (gap), or dimensionless (centroid)
+constexpr double kPlaneScoreBand = 1e-6;  // times s^2: plane choice of the normals
 
 // Largest deviation of one stage and how many points exceed the tolerance.
 struct Deviation {
@@ -80,10 +86,15 @@ Deviation compare_positions(const std::vector<Eigen::Vector3d>& reference,
 }
 
 Deviation compare_normals(const std::vector<Eigen::Vector3d>& reference,
-                          const std::vector<Eigen::Vector3d>& opencl) {
+                          const std::vector<Eigen::Vector3d>& opencl,
+                          const std::vector<bool>& excluded = {}) {
     Deviation d;
     EXPECT_EQ(reference.size(), opencl.size());
     for (std::size_t i = 0; i < std::min(reference.size(), opencl.size()); ++i) {
+        if (!excluded.empty() && excluded[i]) {
+            ++d.excluded;
+            continue;
+        }
         const bool ambiguous = std::abs(reference[i].z()) < 1e-4;
         d.add(i,
               ambiguous ? testing::line_angle_deg(reference[i], opencl[i])
@@ -135,7 +146,7 @@ void expect_within(const Deviation& d, const std::string& what) {
 }
 
 class StageEquivalence {
-public:
+  public:
     explicit StageEquivalence(PointCloud input)
         : base_(std::move(input)),
           reference_(make_reference_backend()),
@@ -154,7 +165,7 @@ public:
         check_boundary_positions();
     }
 
-private:
+  private:
     PointCloud base_;
     std::unique_ptr<Backend> reference_;
     Backend& opencl_;
@@ -162,12 +173,17 @@ private:
     RefineParams params_;
     std::vector<Eigen::Vector3d> directions_;
 
+    // Both backends get the lists refine.cpp builds for this stage.
     void check_normals() {
-        PointCloud ref = base_, ocl = base_;
-        estimate_normals(ref, params_.normals, *reference_);
-        estimate_normals(ocl, params_.normals, opencl_);
-        expect_within(compare_normals(ref.normals, ocl.normals), "normals (deg)");
-        base_.normals = ref.normals;
+        const NeighbourLists lists = radius_or_knn_lists(
+            base_.positions, params_.normals.radius, static_cast<std::size_t>(params_.normals.k));
+        std::vector<Eigen::Vector3d> ref, ocl;
+        reference_->estimate_normals(base_.positions, lists, ref);
+        opencl_.estimate_normals(base_.positions, lists, ocl);
+        const std::vector<bool> ties = testing::ambiguous_plane_choices(
+            base_.positions, lists, kPlaneScoreBand * s_ * s_, kAngleToleranceDeg);
+        expect_within(compare_normals(ref, ocl, ties), "normals (deg)");
+        base_.normals = ref;
     }
 
     void check_boundary() {
@@ -197,8 +213,8 @@ private:
     }
 
     void check_boundary_directions() {
-        const auto ref = estimate_boundary_directions(base_, params_.boundary_direction,
-                                                      *reference_);
+        const auto ref =
+            estimate_boundary_directions(base_, params_.boundary_direction, *reference_);
         const auto ocl = estimate_boundary_directions(base_, params_.boundary_direction, opencl_);
         expect_within(compare_lines(ref, ocl), "boundary directions (deg)");
         auto ref_smoothed = ref, ocl_smoothed = ref;
@@ -215,10 +231,10 @@ private:
         PointCloud ref = base_, ocl = base_;
         InteriorFollowParams no_follow = params_.interior_follow;
         no_follow.enabled = false;
-        smooth_boundary_positions(ref, directions_, params_.boundary_position_smoothing,
-                                  no_follow, *reference_);
-        smooth_boundary_positions(ocl, directions_, params_.boundary_position_smoothing,
-                                  no_follow, opencl_);
+        smooth_boundary_positions(ref, directions_, params_.boundary_position_smoothing, no_follow,
+                                  *reference_);
+        smooth_boundary_positions(ocl, directions_, params_.boundary_position_smoothing, no_follow,
+                                  opencl_);
         expect_within(compare_positions(ref.positions, ocl.positions, s_),
                       "boundary position smoothing (s)");
         check_follow(base_.positions, ref.positions);
@@ -358,15 +374,18 @@ TEST(FollowEquivalence, LargeBoundaryMovesPushTheSameInteriorPoints) {
 }
 
 // The whole smoothing step, from the raw cloud: both backends run every stage on their own
-// results, so labels must agree without help (no point of these scenes is borderline).
+// results, so labels must agree without help. The scenes carry noise: on noise-free symmetric
+// roofs exact ties of the plane choice are decided by rounding in both backends, and a whole
+// run cannot exclude them (the stage tests above do, by rule).
 class EndToEndEquivalence : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(EndToEndEquivalence, WholeStepMatchesTheReference) {
-    NamedCloud input = testing::synthetic_inputs().at(GetParam());
+    NamedCloud input = testing::noisy_synthetic_inputs().at(GetParam());
     SCOPED_TRACE(input.name);
     PointCloud ref = input.cloud, ocl = input.cloud;
     const SmoothingReport r = smooth_point_cloud(ref, RefineParams{}, *make_reference_backend());
-    const SmoothingReport o = smooth_point_cloud(ocl, RefineParams{}, testing::shared_opencl_backend());
+    const SmoothingReport o =
+        smooth_point_cloud(ocl, RefineParams{}, testing::shared_opencl_backend());
     EXPECT_EQ(r.boundary_points, o.boundary_points);
     EXPECT_EQ(r.roof_blocks, o.roof_blocks);
     EXPECT_EQ(ref.labels, ocl.labels);
@@ -375,7 +394,7 @@ TEST_P(EndToEndEquivalence, WholeStepMatchesTheReference) {
     expect_within(compare_normals(ref.normals, ocl.normals), input.name + " end to end normals");
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, EndToEndEquivalence, ::testing::Range<std::size_t>(0, 8));
+INSTANTIATE_TEST_SUITE_P(Scenes, EndToEndEquivalence, ::testing::Range<std::size_t>(0, 7));
 
 // SPEC D1: UTM-size coordinates are shifted to a local frame on load, so the engine gives the
 // same result at (5e5, 4e6) as at the origin.

@@ -1,8 +1,9 @@
+#include "lidar_refine/io.hpp"
+
 #include <algorithm>
 #include <cctype>
 
 #include "lidar_refine/error.hpp"
-#include "lidar_refine/io.hpp"
 
 namespace lidar_refine {
 namespace {

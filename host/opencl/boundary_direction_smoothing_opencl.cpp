@@ -18,8 +18,7 @@ void smooth_boundary_directions(Session& session, Workspace& ws,
     upload_positions(queue, positions, ws.positions);
     upload_vectors(queue, directions_in, ws.vectors_a);
     upload_lists(queue, xy_neighbours, n, "smooth_boundary_directions: x-y lists", ws.lists_a);
-    upload_lists(queue, block_neighbours, n, "smooth_boundary_directions: block lists",
-                 ws.lists_b);
+    upload_lists(queue, block_neighbours, n, "smooth_boundary_directions: block lists", ws.lists_b);
     cl_kernel kernel = session.kernel("boundary_direction_smoothing");
     Args(kernel)
         .buffer(ws.positions.buffer())

@@ -29,8 +29,7 @@ std::vector<cl_int> radius_prefix_counts(const std::vector<Eigen::Vector3d>& pos
 
 }  // namespace
 
-void detect_boundary(Session& session, Workspace& ws,
-                     const std::vector<Eigen::Vector3d>& positions,
+void detect_boundary(Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions,
                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
                      const BoundaryParams& params, BoundaryDetection& out) {
     const std::size_t n = positions.size();

@@ -5,14 +5,11 @@
 
 namespace lidar_refine::opencl {
 
-void smooth_boundary_positions(Session& session, Workspace& ws,
-                               const std::vector<Eigen::Vector3d>& positions_in,
-                               const std::vector<Eigen::Vector3d>& normals,
-                               const std::vector<Eigen::Vector3d>& directions,
-                               const NeighbourLists& xy_neighbours,
-                               const NeighbourLists& block_neighbours,
-                               const BoundaryPositionSmoothingParams& params,
-                               std::vector<Eigen::Vector3d>& positions_out) {
+void smooth_boundary_positions(
+    Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions_in,
+    const std::vector<Eigen::Vector3d>& normals, const std::vector<Eigen::Vector3d>& directions,
+    const NeighbourLists& xy_neighbours, const NeighbourLists& block_neighbours,
+    const BoundaryPositionSmoothingParams& params, std::vector<Eigen::Vector3d>& positions_out) {
     const std::size_t n = positions_in.size();
     require_size("smooth_boundary_positions: normals", normals.size(), n);
     require_size("smooth_boundary_positions: directions", directions.size(), n);
@@ -22,8 +19,7 @@ void smooth_boundary_positions(Session& session, Workspace& ws,
     upload_vectors(queue, normals, ws.vectors_a);
     upload_vectors(queue, directions, ws.vectors_b);
     upload_lists(queue, xy_neighbours, n, "smooth_boundary_positions: x-y lists", ws.lists_a);
-    upload_lists(queue, block_neighbours, n, "smooth_boundary_positions: block lists",
-                 ws.lists_b);
+    upload_lists(queue, block_neighbours, n, "smooth_boundary_positions: block lists", ws.lists_b);
     cl_kernel kernel = session.kernel("boundary_smoothing");
     Args(kernel)
         .buffer(ws.positions.buffer())

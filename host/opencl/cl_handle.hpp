@@ -14,7 +14,7 @@ void check(cl_int code, const char* call);
 /// Owns one reference to an OpenCL object; releases it on destruction. Move-only.
 template <class T, cl_int (*Release)(T)>
 class Handle {
-public:
+  public:
     Handle() = default;
     explicit Handle(T object) : object_(object) {}
     ~Handle() { reset(); }
@@ -38,7 +38,7 @@ public:
         object_ = nullptr;
     }
 
-private:
+  private:
     T object_ = nullptr;
 };
 

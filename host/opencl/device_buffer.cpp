@@ -25,8 +25,8 @@ void DeviceBuffer::resize(cl_command_queue queue, std::size_t count) {
             allocate(grown);
         } else {
             cl_int code = CL_SUCCESS;
-            MemHandle fresh(clCreateBuffer(context_, CL_MEM_READ_WRITE, grown * element_size_,
-                                           nullptr, &code));
+            MemHandle fresh(
+                clCreateBuffer(context_, CL_MEM_READ_WRITE, grown * element_size_, nullptr, &code));
             check(code, "clCreateBuffer");
             check(clEnqueueCopyBuffer(queue, mem_.get(), fresh.get(), 0, 0, size_ * element_size_,
                                       0, nullptr, nullptr),

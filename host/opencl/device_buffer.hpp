@@ -14,7 +14,7 @@ namespace lidar_refine::opencl {
 
 /// An untyped device array of `size()` elements of `element_size` bytes.
 class DeviceBuffer {
-public:
+  public:
     DeviceBuffer(cl_context context, std::size_t element_size);
 
     cl_context context() const { return context_; }
@@ -31,7 +31,7 @@ public:
     /// Reads `count` elements at element `offset` into host memory (blocking).
     void read(cl_command_queue queue, void* data, std::size_t count, std::size_t offset) const;
 
-private:
+  private:
     cl_context context_;
     std::size_t element_size_;
     std::size_t size_ = 0;
@@ -44,7 +44,7 @@ private:
 /// A typed DeviceBuffer of trivially copyable T (float, cl_int, ...).
 template <class T>
 class Buffer : public DeviceBuffer {
-public:
+  public:
     explicit Buffer(cl_context context) : DeviceBuffer(context, sizeof(T)) {}
 
     /// Replaces the content with `values`.

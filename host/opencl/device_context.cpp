@@ -44,7 +44,8 @@ DeviceContext::DeviceContext(const DeviceEntry& entry) : entry_(entry) {
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(entry.platform), 0};
     cl_int code = CL_SUCCESS;
-    context_ = ContextHandle(clCreateContext(properties, 1, &entry_.device, nullptr, nullptr, &code));
+    context_ =
+        ContextHandle(clCreateContext(properties, 1, &entry_.device, nullptr, nullptr, &code));
     check(code, "clCreateContext");
 }
 

@@ -18,7 +18,7 @@
 namespace lidar_refine::opencl {
 
 class DeviceContext {
-public:
+  public:
     /// The shared context of `entry`'s device, created on first use.
     static std::shared_ptr<DeviceContext> for_device(const DeviceEntry& entry);
 
@@ -43,7 +43,7 @@ public:
     /// How many programs program() has built (cache misses) so far.
     std::size_t build_count() const;
 
-private:
+  private:
     DeviceEntry entry_;
     ContextHandle context_;
     mutable std::mutex mutex_;

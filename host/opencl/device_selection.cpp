@@ -81,20 +81,27 @@ bool is_index(const std::string& text) {
            std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
-std::string effective_selector(const OpenClOptions& options) {
-    if (!options.device.empty()) return options.device;
+// The selector and where it came from, for messages.
+struct Selector {
+    std::string text;
+    const char* source;
+};
+
+Selector effective_selector(const OpenClOptions& options) {
+    if (!options.device.empty()) return {options.device, "--device"};
     const char* env = std::getenv("LIDAR_REFINE_OPENCL_DEVICE");
-    return env != nullptr ? std::string(env) : std::string();
+    if (env != nullptr && *env != '\0') return {env, "LIDAR_REFINE_OPENCL_DEVICE"};
+    return {"", ""};
 }
 
-[[noreturn]] void no_match(const std::string& selector, const std::vector<DeviceEntry>& all) {
+[[noreturn]] void no_match(const Selector& selector, const std::vector<DeviceEntry>& all) {
     std::ostringstream message;
-    message << "opencl: no OpenCL device matches ";
-    if (selector.empty()) {
-        message << "any device (no OpenCL platform or device is installed; on a CPU-only "
-                   "machine install pocl-opencl-icd)";
+    if (selector.text.empty()) {
+        message << "opencl: no OpenCL device found (no OpenCL platform or device is installed; "
+                   "on a machine without a GPU driver install pocl-opencl-icd)";
     } else {
-        message << "'" << selector << "' (a device index or part of a \"platform / device\" "
+        message << "opencl: no OpenCL device matches '" << selector.text << "' (from "
+                << selector.source << ": a device index or part of a \"platform / device\" "
                 << "name); present: ";
         if (all.empty()) message << "none";
         for (std::size_t i = 0; i < all.size(); ++i) {
@@ -130,21 +137,21 @@ std::vector<DeviceEntry> enumerate_devices() {
 }
 
 DeviceEntry find_device(const OpenClOptions& options) {
-    const std::string selector = effective_selector(options);
+    const Selector selector = effective_selector(options);
     const std::vector<DeviceEntry> all = enumerate_devices();
-    if (selector.empty()) {
+    if (selector.text.empty()) {
         for (const DeviceEntry& entry : all) {
             if (entry.info.type == "GPU") return entry;
         }
         if (!all.empty()) return all.front();
         no_match(selector, all);
     }
-    if (is_index(selector)) {
-        const auto index = static_cast<std::size_t>(std::stoul(selector));
+    if (is_index(selector.text)) {
+        const auto index = static_cast<std::size_t>(std::stoul(selector.text));
         if (index < all.size()) return all[index];
         no_match(selector, all);
     }
-    const std::string wanted = lower(selector);
+    const std::string wanted = lower(selector.text);
     for (const DeviceEntry& entry : all) {
         if (lower(entry.info.full_name()).find(wanted) != std::string::npos) return entry;
     }

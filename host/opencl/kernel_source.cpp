@@ -18,8 +18,8 @@ std::string raw_source(const std::string& file) {
     if (const char* dir = std::getenv("LIDAR_REFINE_KERNEL_DIR"); dir != nullptr && *dir) {
         std::ifstream in(std::string(dir) + "/" + file, std::ios::binary);
         if (!in) {
-            throw Error("opencl: kernel file '" + file + "' not found in LIDAR_REFINE_KERNEL_DIR '" +
-                        dir + "'");
+            throw Error("opencl: kernel file '" + file +
+                        "' not found in LIDAR_REFINE_KERNEL_DIR '" + dir + "'");
         }
         std::ostringstream text;
         text << "#line 1 \"" << file << "\"\n" << in.rdbuf();
@@ -31,8 +31,7 @@ std::string raw_source(const std::string& file) {
     throw Error("opencl: no embedded kernel source '" + file + "'");
 }
 
-void expand(const std::string& file, int depth, std::set<std::string>& included,
-            std::string& out) {
+void expand(const std::string& file, int depth, std::set<std::string>& included, std::string& out) {
     if (depth > kMaxIncludeDepth) {
         throw Error("opencl: includes nested deeper than " + std::to_string(kMaxIncludeDepth) +
                     " at '" + file + "'");

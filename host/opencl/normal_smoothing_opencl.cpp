@@ -11,8 +11,7 @@ float inverse_influence_scale(double sigma_g_deg) {
     return static_cast<float>(1.0 / (1.0 - std::cos(degrees_to_radians(sigma_g_deg))));
 }
 
-void smooth_normals(Session& session, Workspace& ws,
-                    const std::vector<Eigen::Vector3d>& positions,
+void smooth_normals(Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions,
                     const std::vector<Eigen::Vector3d>& normals_in,
                     const NeighbourLists& neighbours, const NormalSmoothingParams& params,
                     std::vector<Eigen::Vector3d>& normals_out) {

@@ -1,4 +1,5 @@
-// SPEC D3: PCA normals on the device (kernels/normals.cl).
+// SPEC D3: PCA normals on the device: a plane per point (kernels/normals.cl), then the best
+// fitting plane of each point's neighbourhood (kernels/best_plane.cl).
 #include "opencl/opencl_stages.hpp"
 
 namespace lidar_refine::opencl {
@@ -11,6 +12,7 @@ void estimate_normals(Session& session, Workspace& ws,
     ws.prepare(queue, n);
     upload_positions(queue, positions, ws.positions);
     upload_lists(queue, neighbours, n, "normals: neighbour lists", ws.lists_a);
+    ws.floats_a.resize(queue, n);
     cl_kernel kernel = session.kernel("normals");
     Args(kernel)
         .buffer(ws.positions.buffer())
@@ -18,8 +20,22 @@ void estimate_normals(Session& session, Workspace& ws,
         .value(static_cast<std::int32_t>(n))
         .buffer(ws.lists_a.offsets)
         .buffer(ws.lists_a.indices)
-        .buffer(ws.vectors_out.buffer());
+        .buffer(ws.vectors_a.buffer())
+        .buffer(ws.vectors_b.buffer())
+        .buffer(ws.floats_a);
     session.enqueue(kernel, n);
+    cl_kernel choose = session.kernel("best_plane");
+    Args(choose)
+        .buffer(ws.positions.buffer())
+        .value(ws.stride())
+        .value(static_cast<std::int32_t>(n))
+        .buffer(ws.lists_a.offsets)
+        .buffer(ws.lists_a.indices)
+        .buffer(ws.vectors_a.buffer())
+        .buffer(ws.vectors_b.buffer())
+        .buffer(ws.floats_a)
+        .buffer(ws.vectors_out.buffer());
+    session.enqueue(choose, n);
     download_vectors(queue, ws.vectors_out, normals_out);
 }
 

@@ -12,7 +12,7 @@ namespace lidar_refine {
 namespace {
 
 class OpenClBackend final : public Backend {
-public:
+  public:
     explicit OpenClBackend(const OpenClOptions& options)
         : session_(options), workspace_(session_.context()) {}
 
@@ -61,8 +61,7 @@ public:
                                     const BoundaryDirectionSmoothingParams& params,
                                     std::vector<Eigen::Vector3d>& directions_out) override {
         opencl::smooth_boundary_directions(session_, workspace_, positions, directions_in,
-                                           xy_neighbours, block_neighbours, params,
-                                           directions_out);
+                                           xy_neighbours, block_neighbours, params, directions_out);
     }
 
     void smooth_boundary_positions(const std::vector<Eigen::Vector3d>& positions_in,
@@ -85,7 +84,7 @@ public:
                                 positions_out, followed_out);
     }
 
-private:
+  private:
     opencl::Session session_;
     opencl::Workspace workspace_;
 };

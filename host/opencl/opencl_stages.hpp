@@ -32,32 +32,30 @@ struct Workspace {
     PointField vectors_out;
     DeviceLists lists_a;
     DeviceLists lists_b;
-    Buffer<cl_int> ints_in;    ///< per-point int input
-    Buffer<cl_int> ints_out;   ///< per-point int output
-    Buffer<float> floats_a;    ///< per-point float output
-    Buffer<float> floats_b;    ///< per-point float output
-    Buffer<cl_uchar> flags;    ///< per-point flag output
+    Buffer<cl_int> ints_in;   ///< per-point int input
+    Buffer<cl_int> ints_out;  ///< per-point int output
+    Buffer<float> floats_a;   ///< per-point float output
+    Buffer<float> floats_b;   ///< per-point float output
+    Buffer<cl_uchar> flags;   ///< per-point flag output
 };
 
 void estimate_normals(Session& session, Workspace& ws,
                       const std::vector<Eigen::Vector3d>& positions,
                       const NeighbourLists& neighbours, std::vector<Eigen::Vector3d>& normals_out);
 
-void detect_boundary(Session& session, Workspace& ws,
-                     const std::vector<Eigen::Vector3d>& positions,
+void detect_boundary(Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions,
                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
                      const BoundaryParams& params, BoundaryDetection& out);
 
-void smooth_normals(Session& session, Workspace& ws,
-                    const std::vector<Eigen::Vector3d>& positions,
+void smooth_normals(Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions,
                     const std::vector<Eigen::Vector3d>& normals_in,
                     const NeighbourLists& neighbours, const NormalSmoothingParams& params,
                     std::vector<Eigen::Vector3d>& normals_out);
 
 void smooth_positions(Session& session, Workspace& ws,
                       const std::vector<Eigen::Vector3d>& positions_in,
-                      const std::vector<Eigen::Vector3d>& normals,
-                      const NeighbourLists& neighbours, const PositionSmoothingParams& params,
+                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
+                      const PositionSmoothingParams& params,
                       std::vector<Eigen::Vector3d>& positions_out);
 
 void estimate_boundary_directions(Session& session, Workspace& ws,
@@ -73,14 +71,11 @@ void smooth_boundary_directions(Session& session, Workspace& ws,
                                 const BoundaryDirectionSmoothingParams& params,
                                 std::vector<Eigen::Vector3d>& directions_out);
 
-void smooth_boundary_positions(Session& session, Workspace& ws,
-                               const std::vector<Eigen::Vector3d>& positions_in,
-                               const std::vector<Eigen::Vector3d>& normals,
-                               const std::vector<Eigen::Vector3d>& directions,
-                               const NeighbourLists& xy_neighbours,
-                               const NeighbourLists& block_neighbours,
-                               const BoundaryPositionSmoothingParams& params,
-                               std::vector<Eigen::Vector3d>& positions_out);
+void smooth_boundary_positions(
+    Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& positions_in,
+    const std::vector<Eigen::Vector3d>& normals, const std::vector<Eigen::Vector3d>& directions,
+    const NeighbourLists& xy_neighbours, const NeighbourLists& block_neighbours,
+    const BoundaryPositionSmoothingParams& params, std::vector<Eigen::Vector3d>& positions_out);
 
 void follow_interior(Session& session, Workspace& ws, const std::vector<Eigen::Vector3d>& before,
                      const std::vector<Eigen::Vector3d>& after,

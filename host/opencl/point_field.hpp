@@ -13,7 +13,7 @@
 namespace lidar_refine::opencl {
 
 class PointField {
-public:
+  public:
     PointField(cl_context context, int components);
 
     std::size_t size() const { return size_; }
@@ -35,7 +35,7 @@ public:
     /// The content, component-major: components() * size() floats.
     std::vector<float> download(cl_command_queue queue) const;
 
-private:
+  private:
     int components_;
     std::size_t size_ = 0;
     std::size_t capacity_ = 1;

@@ -7,8 +7,8 @@ namespace lidar_refine::opencl {
 
 void smooth_positions(Session& session, Workspace& ws,
                       const std::vector<Eigen::Vector3d>& positions_in,
-                      const std::vector<Eigen::Vector3d>& normals,
-                      const NeighbourLists& neighbours, const PositionSmoothingParams& params,
+                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
+                      const PositionSmoothingParams& params,
                       std::vector<Eigen::Vector3d>& positions_out) {
     const std::size_t n = positions_in.size();
     require_size("smooth_positions: normals", normals.size(), n);

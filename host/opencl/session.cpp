@@ -15,6 +15,15 @@ Session::Session(const OpenClOptions& options)
     : device_(DeviceContext::for_device(find_device(options))),
       work_group_size_(options.work_group_size == 0 ? kDefaultWorkGroupSize
                                                     : options.work_group_size) {
+    std::size_t item_sizes[3] = {0, 0, 0};
+    check(clGetDeviceInfo(device_->device(), CL_DEVICE_MAX_WORK_ITEM_SIZES, sizeof(item_sizes),
+                          item_sizes, nullptr),
+          "clGetDeviceInfo");
+    if (work_group_size_ > item_sizes[0]) {
+        throw InvalidParameter("opencl: work-group size " + std::to_string(work_group_size_) +
+                               " exceeds the limit " + std::to_string(item_sizes[0]) + " of " +
+                               device_->info().full_name());
+    }
     cl_int code = CL_SUCCESS;
     queue_ = QueueHandle(clCreateCommandQueue(device_->context(), device_->device(), 0, &code));
     check(code, "clCreateCommandQueue");

@@ -18,7 +18,7 @@
 namespace lidar_refine::opencl {
 
 class Session {
-public:
+  public:
     /// Opens the device `options` selects. Throws NoDeviceError or OpenClError.
     explicit Session(const OpenClOptions& options);
 
@@ -42,7 +42,7 @@ public:
         return Buffer<T>(context());
     }
 
-private:
+  private:
     std::shared_ptr<DeviceContext> device_;
     QueueHandle queue_;
     std::size_t work_group_size_;
@@ -51,13 +51,13 @@ private:
 
 /// Sets a kernel's arguments in order: `Args(kernel).buffer(x).value(n)...`.
 class Args {
-public:
+  public:
     explicit Args(cl_kernel kernel) : kernel_(kernel) {}
     Args& buffer(const DeviceBuffer& buffer);
     Args& value(std::int32_t value);
     Args& value(float value);
 
-private:
+  private:
     cl_kernel kernel_;
     cl_uint next_ = 0;
 };

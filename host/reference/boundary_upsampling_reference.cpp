@@ -2,8 +2,9 @@
 // exact rule, and why, is in docs/decisions.md ("Boundary gap filling"): a side +d_b or -d_b
 // is open when no same-block boundary point lies on it (within theta_c / 2 of the direction)
 // at most gamma along d_b; the end point is the nearest (3D) same-block boundary point on that
-// side farther than gamma along d_b and within gamma_max; the base point moves onto the
-// bilaterally averaged boundary line, choosing between d_b and d_q.
+// side farther than gamma along d_b and within gamma_max; the base point, on the segment b-q
+// min(t_q / 2, gamma) from b along d_b, moves onto the bilaterally averaged boundary line,
+// choosing between d_b and d_q.
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@ namespace lidar_refine::reference {
 namespace {
 
 constexpr double kCoincidentFraction = 1e-9;
+constexpr double kLineSeparation = 0.5;  // fraction of the radius
 
 }  // namespace
 
@@ -74,10 +76,11 @@ bool LineGapFiller::try_end_points(std::size_t b, const Eigen::Vector3d& centre,
     // found_ still holds b's neighbourhood (by 3D distance); the projector has its own list.
     for (const Neighbour& q : found_) {
         const Eigen::Vector3d qp = state_.positions()[q.index];
-        if (!(along(qp - centre, direction, sign) > reach)) continue;
-        const double distance = std::sqrt(q.distance_sq);
-        const Eigen::Vector3d base =
-            centre + std::min(distance / 2.0, params_.radius) * (qp - centre) / distance;
+        const double t = along(qp - centre, direction, sign);
+        if (!(t > reach)) continue;
+        // The paper's base point p + min(|q - p| / 2, gamma) (q - p) / |q - p|, measured along
+        // the line: min(t / 2, gamma) from b along d_b, on the segment from b to q.
+        const Eigen::Vector3d base = centre + std::min(0.5, params_.radius / t) * (qp - centre);
         const Eigen::Vector3d along_b = projector_.line_offset(base, direction, block);
         const Eigen::Vector3d direction_q = state_.directions()[q.index];
         const double move_q = is_unit(direction_q)
@@ -85,7 +88,11 @@ bool LineGapFiller::try_end_points(std::size_t b, const Eigen::Vector3d& centre,
                                   : std::numeric_limits<double>::infinity();
         const double move_b = along_b.norm();
         if (std::isnan(move_b) || move_b > magnitude_or_infinity(move_q)) continue;
-        state_.insert(base + along_b, normal, direction, params_.label, block, true);
+        const Eigen::Vector3d point = base + along_b;
+        // Half the radius never blocks a gap wider than the radius between two line points,
+        // but keeps the point off one inserted beside the line by the interior passes.
+        if (state_.has_point_within(point, kLineSeparation * params_.radius)) continue;
+        state_.insert(point, normal, direction, params_.label, block, true);
         return true;
     }
     return false;

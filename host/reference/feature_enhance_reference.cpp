@@ -1,14 +1,15 @@
-// SPEC 3.3: feature enhancing (paper section 5.3). A point is next to a feature when filtering
-// its neighbourhood to "the same smooth surface" opens a gap the whole neighbourhood does not
-// have: for interior points the same-normal interior neighbours (a ridge or a rim beyond), for
-// boundary points the same-direction boundary neighbours (a corner beyond). Both sets are found
-// before anything is inserted, then filled at the finer radius gamma_e in index order; an
-// inserted point joins its set when it passes the same test. docs/decisions.md ("Feature
-// enhancing") gives the measurements behind each choice.
+// SPEC 3.3: feature enhancing (paper section 5.3). An interior point is next to a feature when
+// keeping only its same-normal interior neighbours opens an angular gap the whole
+// neighbourhood does not have (a ridge, or a rim, beyond); a boundary point is a feature point
+// by the same test on its same-direction boundary neighbours, which every boundary line passes.
+// Both sets are found before anything is inserted, then filled at the finer radius gamma_e in
+// index order; an inserted point joins its set when it passes the same test.
+// docs/decisions.md ("Feature enhancing") gives the measurements behind each choice.
 
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <vector>
 
 #include "reference/upsampling_reference.hpp"
 
@@ -24,7 +25,6 @@ class FeatureDetector {
           radius_(radius),
           cos_sigma_g_(std::cos(sigma_g)),
           theta_c_(theta_c),
-          cos_half_angle_(std::cos(theta_c / 2.0)),
           coincident_sq_(std::pow(kCoincidentFraction * radius, 2)) {}
 
     // Interior p: N^sn_gamma(p) keeps the interior neighbours with 1 - <n_p, n_i> <
@@ -54,47 +54,58 @@ class FeatureDetector {
         return filtered > gaps_.largest() + kGapTolerance;
     }
 
-    // Boundary b, in 1D: some side (+d_b or -d_b) has a same-block boundary neighbour within
-    // gamma but none whose direction is within sigma_g of d_b (sign-free): the line turns there.
+    // Boundary b: the same test with directions instead of normals (paper 5.3), on the
+    // same-block boundary neighbours whose direction is within sigma_g of d_b (sign-free),
+    // projected on b's tangent plane. A boundary is a line, so these neighbours leave gaps of
+    // about pi > theta_c on each side and every boundary point passes: boundary points are
+    // the position-discontinuous features ("position discontinuous features are boundary
+    // points"), and boundary enhancing refines every boundary line at gamma_e.
     bool near_line_feature(std::size_t b) {
         const Eigen::Vector3d centre = state_.positions()[b];
         const Eigen::Vector3d direction = state_.directions()[b];
-        if (!is_unit(direction)) return false;
+        const Eigen::Vector3d normal = state_.normals()[b];
+        if (!is_unit(direction) || !is_unit(normal)) return false;
         state_.boundary_neighbours(centre, radius_, state_.cloud().roof_blocks[b], found_);
-        bool any[2] = {false, false}, similar[2] = {false, false};
+        similar_.clear();
         for (const Neighbour& nb : found_) {
-            if (nb.index == b || nb.distance_sq <= coincident_sq_) continue;
-            const Eigen::Vector3d offset = state_.positions()[nb.index] - centre;
-            const bool same =
-                1.0 - std::abs(direction.dot(state_.directions()[nb.index])) < 1.0 - cos_sigma_g_;
-            for (int side = 0; side < 2; ++side) {
-                if (!on_side(offset, direction, side == 0 ? 1 : -1, cos_half_angle_)) continue;
-                any[side] = true;
-                similar[side] = similar[side] || same;
-            }
+            if (nb.index == b) continue;
+            const Eigen::Vector3d& d = state_.directions()[nb.index];
+            if (1.0 - std::abs(direction.dot(d)) < 1.0 - cos_sigma_g_) similar_.push_back(nb);
         }
-        return (any[0] && !similar[0]) || (any[1] && !similar[1]);
+        gaps_.compute(centre, tangent_frame(normal), state_.positions(), similar_,
+                      coincident_sq_);
+        return gaps_.largest() > theta_c_ + kGapTolerance;
     }
 
-  private:
+private:
     const InsertionState& state_;
-    double radius_, cos_sigma_g_, theta_c_, cos_half_angle_, coincident_sq_;
+    double radius_, cos_sigma_g_, theta_c_, coincident_sq_;
     std::vector<Neighbour> found_, all_, similar_;
     AngularGaps gaps_;
 };
 
-// Fills around every queued point with `filler`; points it inserts that pass `test` are
-// queued behind.
+// Fills around every queued point with `filler`; a point it inserts joins the queue when it
+// lies within `reach` of the feature point its chain started from and passes `test`. The
+// reach bounds the chain: it never spreads beyond the detector's radius around a feature.
 template <class Filler, class Test>
-void fill_queue(InsertionState& state, std::deque<std::size_t> queue, Filler& filler, Test&& test,
-                PassCounts& counts) {
+void fill_queue(InsertionState& state, const std::vector<std::size_t>& features, double reach,
+                Filler& filler, Test&& test, PassCounts& counts) {
+    struct Entry {
+        std::size_t point, root;
+    };
+    std::deque<Entry> queue;
+    for (const std::size_t f : features) queue.push_back({f, f});
+    const double reach_sq = reach * reach;
     while (!queue.empty()) {
-        const std::size_t f = queue.front();
+        const Entry entry = queue.front();
         queue.pop_front();
         const std::size_t before = state.size();
-        filler.fill(f, counts);
+        filler.fill(entry.point, counts);
+        const Eigen::Vector3d root = state.positions()[entry.root];
         for (std::size_t i = before; i < state.size(); ++i) {
-            if (test(i)) queue.push_back(i);
+            if ((state.positions()[i] - root).squaredNorm() <= reach_sq && test(i)) {
+                queue.push_back({i, entry.root});
+            }
         }
     }
 }
@@ -108,7 +119,7 @@ FeatureCounts enhance_features(InsertionState& state, double detect_radius, doub
     FeatureCounts counts;
     FeatureDetector surface_test(state, detect_radius, sigma_g, interior.theta_c);
     FeatureDetector line_test(state, detect_radius, sigma_g, boundary.theta_c);
-    std::deque<std::size_t> surface_features, line_features;
+    std::vector<std::size_t> surface_features, line_features;
     const std::size_t start = state.size();
     for (std::size_t p = 0; p < start; ++p) {
         if (is_boundary(state.cloud().labels[p])) {
@@ -125,13 +136,13 @@ FeatureCounts enhance_features(InsertionState& state, double detect_radius, doub
 
     SurfaceGapFiller surface(state, interior);
     fill_queue(
-        state, std::move(surface_features), surface,
+        state, surface_features, detect_radius, surface,
         [&](std::size_t i) { return surface_test.near_surface_feature(i); }, counts.interior);
     const auto line_start = Clock::now();
     counts.interior_seconds = std::chrono::duration<double>(line_start - surface_start).count();
     LineGapFiller line(state, boundary);
     fill_queue(
-        state, std::move(line_features), line,
+        state, line_features, detect_radius, line,
         [&](std::size_t i) { return line_test.near_line_feature(i); }, counts.boundary);
     counts.boundary_seconds = std::chrono::duration<double>(Clock::now() - line_start).count();
     return counts;

@@ -44,6 +44,12 @@ void InsertionState::neighbours(const Eigen::Vector3d& centre, double radius,
     all_.radius_search(centre, radius, out);
 }
 
+bool InsertionState::has_point_within(const Eigen::Vector3d& centre, double radius) const {
+    if (!(radius > 0.0)) return false;
+    all_.radius_search(centre, radius, scratch_);
+    return !scratch_.empty();
+}
+
 void InsertionState::boundary_neighbours(const Eigen::Vector3d& centre, double radius,
                                          std::int32_t block, std::vector<Neighbour>& out) const {
     boundary_.radius_search(centre, radius, scratch_);

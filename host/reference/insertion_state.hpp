@@ -28,6 +28,9 @@ class InsertionState {
     void neighbours(const Eigen::Vector3d& centre, double radius,
                     std::vector<Neighbour>& out) const;
 
+    /// Whether any point lies within 3D distance `radius` of `centre`; false for radius <= 0.
+    bool has_point_within(const Eigen::Vector3d& centre, double radius) const;
+
     /// The boundary points of roof block `block` within 3D distance `radius` of `centre`,
     /// sorted by (distance, index); indices are cloud indices.
     void boundary_neighbours(const Eigen::Vector3d& centre, double radius, std::int32_t block,

@@ -83,8 +83,8 @@ void SurfaceGapFiller::fill(std::size_t p, PassCounts& counts) {
 
 // Scans the shell by increasing distance for an end point q inside the gap (theta_min from
 // both edges) and inserts from the first one whose projection prefers n_p (paper: choosing n_q
-// would push the point out of the sphere, so such a q is skipped) and whose base point keeps
-// min_separation from every point.
+// would push the point out of the sphere, so such a q is skipped) and whose base point and
+// projected point both keep min_separation from every point.
 bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
                                       const AngularGap& gap, const TangentFrame& frame) {
     const double coincident = kCoincidentFraction * params_.radius;
@@ -95,17 +95,16 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
         const double distance = std::sqrt(q.distance_sq);
         const Eigen::Vector3d base =
             centre + std::min(distance / 2.0, params_.radius) * (qp - centre) / distance;
-        if (params_.min_separation > 0.0) {
-            state_.neighbours(base, params_.min_separation, nearby_);
-            if (!nearby_.empty()) continue;  // already sampled closer than min_separation
-        }
+        // The cheap test first: a base point already crowded is not worth projecting.
+        if (state_.has_point_within(base, params_.min_separation)) continue;
         const double along_p = projector_.surface_offset(base, normal);
         const Eigen::Vector3d normal_q = state_.normals()[q.index];
         const double along_q = is_unit(normal_q) ? projector_.surface_offset(base, normal_q)
                                                  : std::numeric_limits<double>::quiet_NaN();
         if (std::isnan(along_p) || std::abs(along_p) > magnitude_or_infinity(along_q)) continue;
-        state_.insert(base + along_p * normal, normal, Eigen::Vector3d::Zero(), params_.label, -1,
-                      false);
+        const Eigen::Vector3d point = base + along_p * normal;
+        if (state_.has_point_within(point, params_.min_separation)) continue;
+        state_.insert(point, normal, Eigen::Vector3d::Zero(), params_.label, -1, false);
         return true;
     }
     return false;

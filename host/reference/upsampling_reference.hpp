@@ -23,7 +23,8 @@ struct GapFillParams {
     double theta_min = 0.0;   ///< an end point keeps this angle from both gap edges (3.1)
     double sigma_g = 0.0;     ///< the projector's influence angle
     int cap = 32;             ///< insertions per visited point at most (D10)
-    /// A base point nearer than this (metres) to any point is not inserted; 0 = no check.
+    /// A point nearer than this (metres) to any point is not inserted; 0 = no check. Surface
+    /// passes only: the line passes keep half their radius.
     double min_separation = 0.0;
     PointLabel label = PointLabel::kInsertedInterior;  ///< label of the inserted points
 };

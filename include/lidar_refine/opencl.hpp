@@ -37,9 +37,10 @@ struct OpenClOptions {
     /// in list_opencl_devices(); any other text selects the first device whose
     /// "platform / device" name contains it (case-insensitive), e.g. "pocl", "nvidia", "A100".
     std::string device;
-    /// Work-group size of every kernel launch, work-items. Default 0 = the engine's choice.
+    /// Work-group size of every kernel launch, work-items. Default 0 = the engine's choice (64).
     /// Results never depend on it (one work-item per point, no cross-item reductions). Must not
-    /// exceed the device's limit for a kernel (InvalidParameter at launch).
+    /// exceed the device's limit (InvalidParameter when the backend is made) nor a kernel's
+    /// (InvalidParameter when the kernel is first used).
     std::size_t work_group_size = 0;
     /// Treat a missing device as an error in make_auto_backend() (also set by the environment
     /// variable `LIDAR_REFINE_REQUIRE_OPENCL=1`). Default false.
@@ -48,11 +49,11 @@ struct OpenClOptions {
 
 /// One OpenCL device as reported by its platform.
 struct OpenClDeviceInfo {
-    std::size_t index = 0;      ///< position in list_opencl_devices(), what `--device N` takes
-    std::string platform;       ///< platform name, e.g. "Portable Computing Language"
-    std::string name;           ///< device name, e.g. "pthread-skylake-avx512-AMD EPYC"
-    std::string type;           ///< "GPU", "CPU", "accelerator" or "other"
-    std::string version;        ///< CL_DEVICE_VERSION, e.g. "OpenCL 3.0 PoCL ..."
+    std::size_t index = 0;  ///< position in list_opencl_devices(), what `--device N` takes
+    std::string platform;   ///< platform name, e.g. "Portable Computing Language"
+    std::string name;       ///< device name, e.g. "pthread-skylake-avx512-AMD EPYC"
+    std::string type;       ///< "GPU", "CPU", "accelerator" or "other"
+    std::string version;    ///< CL_DEVICE_VERSION, e.g. "OpenCL 3.0 PoCL ..."
     std::uint32_t compute_units = 0;
     std::uint64_t global_memory_bytes = 0;
 
@@ -74,9 +75,11 @@ OpenClDeviceInfo select_opencl_device(const OpenClOptions& options);
 /// other than "" and "0".
 bool opencl_required(const OpenClOptions& options);
 
-/// The OpenCL backend on the selected device: its own command queue, the device's shared
-/// context and program cache. Throws NoDeviceError when no device matches, OpenClError when the
-/// device cannot be opened.
+/// The OpenCL backend on the selected device: its own in-order command queue and buffers, on a
+/// context (with its program cache) that every backend on that device in the process shares, so
+/// a second backend builds no kernel again. One backend object serves one thread at a time.
+/// Throws NoDeviceError when no device matches, InvalidParameter for a work-group size above
+/// the device's limit, OpenClError when the device cannot be opened.
 ///
 /// Differs from the serial reference: computes in float32 on the local frame (SPEC D1), so
 /// results agree with the reference within the tolerances of tests/opencl_equivalence_test.cpp,

@@ -207,6 +207,11 @@ struct FeatureEnhanceParams {
     /// Feature radius gamma_e, metres. Default 0 = gamma / 2. Valid: 0 or in (0, gamma).
     /// Smaller values insert more points near features.
     double gamma_enhance = 0.0;
+    /// Closest a point inserted around an interior feature may come to an existing point, as a
+    /// fraction of gamma_e (UpsamplingParams::min_separation at the finer radius). Default 0.5
+    /// (docs/decisions.md, "Feature enhancing": without it points projected onto a ridge from
+    /// both sides land on top of each other; 0.7 halves the gain at the ridge). Valid: [0, 1).
+    double min_separation = 0.5;
 
     void validate() const;
 };

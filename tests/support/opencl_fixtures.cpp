@@ -1,5 +1,6 @@
 #include "support/opencl_fixtures.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,21 @@ std::vector<NamedCloud> synthetic_inputs() {
     tile.sampling = Sampling::kJitter;
     tile.noise_sigma = 0.05;
     inputs.push_back({"tile-20k", make_scene("tile", tile).cloud});
+    return inputs;
+}
+
+std::vector<NamedCloud> noisy_synthetic_inputs() {
+    std::vector<NamedCloud> inputs;
+    std::uint64_t seed = 100;
+    for (const char* name :
+         {"two-blocks", "square-hole", "wedge", "nonuniform-plane", "gable", "plane"}) {
+        SceneOptions options;
+        options.sampling = Sampling::kJitter;
+        options.noise_sigma = 0.03;
+        options.seed = ++seed;
+        inputs.push_back({std::string(name) + "-noisy", make_scene(name, options).cloud});
+    }
+    inputs.push_back(synthetic_inputs().back());  // the tile, jittered and noisy already
     return inputs;
 }
 
@@ -87,6 +103,61 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     const double angle = angle_deg(a, b);
     return std::min(angle, 180.0 - angle);
+}
+
+namespace {
+
+struct Plane {
+    Eigen::Vector3d centroid;
+    Eigen::Vector3d normal;
+    double residual;
+};
+
+Plane fit(const std::vector<Eigen::Vector3d>& positions, const NeighbourLists& lists,
+          std::size_t i) {
+    std::vector<Eigen::Vector3d> members{positions[i]};
+    for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
+        members.push_back(positions[static_cast<std::size_t>(*j)]);
+    }
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& m : members) centroid += m;
+    centroid /= static_cast<double>(members.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto& m : members) covariance += (m - centroid) * (m - centroid).transpose();
+    covariance /= static_cast<double>(members.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    return {centroid, solver.eigenvectors().col(0), std::max(0.0, solver.eigenvalues()(0))};
+}
+
+}  // namespace
+
+std::vector<bool> ambiguous_plane_choices(const std::vector<Eigen::Vector3d>& positions,
+                                          const NeighbourLists& lists, double band,
+                                          double angle_deg) {
+    std::vector<Plane> planes;
+    planes.reserve(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) planes.push_back(fit(positions, lists, i));
+    std::vector<bool> ambiguous(positions.size(), false);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        std::vector<std::size_t> candidates{i};
+        for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
+            candidates.push_back(static_cast<std::size_t>(*j));
+        }
+        std::vector<double> scores;
+        for (const std::size_t q : candidates) {
+            const double distance = (positions[i] - planes[q].centroid).dot(planes[q].normal);
+            scores.push_back(planes[q].residual + distance * distance);
+        }
+        const std::size_t best = static_cast<std::size_t>(
+            std::min_element(scores.begin(), scores.end()) - scores.begin());
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            const bool rival = scores[k] - scores[best] <= band &&
+                               line_angle_deg(planes[candidates[k]].normal,
+                                              planes[candidates[best]].normal) > angle_deg;
+            if (rival) ambiguous[i] = true;
+        }
+    }
+    return ambiguous;
 }
 
 std::string cloud_bytes(const PointCloud& cloud) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lidar_refine/backend.hpp"
+#include "lidar_refine/neighbours.hpp"
 #include "lidar_refine/point_cloud.hpp"
 
 namespace lidar_refine::testing {
@@ -31,6 +32,10 @@ struct NamedCloud {
 /// and a small tile.
 std::vector<NamedCloud> synthetic_inputs();
 
+/// The same scenes with jittered sampling and 3 cm of noise, and the tile: no exact ties of the
+/// plane choice or the boundary rule, so a whole run can be compared end to end.
+std::vector<NamedCloud> noisy_synthetic_inputs();
+
 /// The real single buildings of LIDAR_REFINE_DATA_DIR/buildings/*.xyz, sorted by name.
 std::vector<NamedCloud> real_building_inputs();
 
@@ -43,6 +48,15 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 /// Angle between the lines along a and b in degrees (sign-free).
 double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// Per point, whether the plane choice of the normal estimation (SPEC D3 as the reference does
+/// it: the PCA plane of the point or of a neighbour with the lowest residual plus squared
+/// distance) is a near tie: some plane whose normal differs from the winner's by more than
+/// `angle_deg` scores within `band` (square metres) of it. Computed here in double, on its own,
+/// as the decision statistic the equivalence test excludes by rule.
+std::vector<bool> ambiguous_plane_choices(const std::vector<Eigen::Vector3d>& positions,
+                                          const NeighbourLists& lists, double band,
+                                          double angle_deg);
 
 /// The bytes of a cloud's positions and normals, for byte-identical comparisons.
 std::string cloud_bytes(const PointCloud& cloud);
