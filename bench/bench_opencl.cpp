@@ -13,10 +13,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "lidar_refine/error.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"
 #include "lidar_refine/synth.hpp"
@@ -81,7 +83,6 @@ Backend& backend(bool opencl) {
         OpenClOptions options;
         options.require = true;
         auto made = make_opencl_backend(options);
-        benchmark::AddCustomContext("opencl_device", made->name());
         return made;
     }();
     return opencl ? *device : *serial;
@@ -209,14 +210,15 @@ void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
 }
 
 // Building every kernel from source on a fresh context. PoCL keeps compiled kernels in its disk
-// cache (~/.cache/pocl); a unique -D option per iteration defeats it, so this is a cold build.
-void BM_KernelBuild(benchmark::State& state) {
+// cache (~/.cache/pocl): `cold` adds a -D option no run has used before, which defeats it (the
+// first run on a machine); otherwise the build finds the cache (every later run).
+void BM_KernelBuild(benchmark::State& state, bool cold) {
     const opencl::DeviceEntry entry = opencl::find_device(OpenClOptions{});
-    benchmark::AddCustomContext("opencl_device", entry.info.full_name());
-    static int nonce = 0;
+    // Unique across runs too: PoCL's cache outlives the process.
+    static long long nonce = std::chrono::system_clock::now().time_since_epoch().count();
     for (auto _ : state) {
         opencl::DeviceContext context(entry);
-        const std::string options = "-DLR_BENCH_NONCE=" + std::to_string(++nonce);
+        const std::string options = cold ? "-DLR_BENCH_NONCE=" + std::to_string(++nonce) : "";
         for (const char* kernel :
              {"normals", "best_plane", "boundary", "normal_smoothing", "position_smoothing",
               "boundary_direction", "boundary_direction_smoothing", "boundary_smoothing",
@@ -228,6 +230,14 @@ void BM_KernelBuild(benchmark::State& state) {
 }
 
 void register_all() {
+    // The context is printed before the first benchmark runs, so the device is named here.
+    std::string device;
+    try {
+        device = select_opencl_device(OpenClOptions{}).full_name();
+    } catch (const Error& e) {
+        device = e.what();
+    }
+    benchmark::AddCustomContext("opencl_device", device);
     const std::pair<const char*, Pass> passes[] = {
         {"normals", Pass::kNormals},
         {"boundary", Pass::kBoundary},
@@ -269,10 +279,13 @@ void register_all() {
                 ->UseRealTime();
         }
     }
-    benchmark::RegisterBenchmark("BM_KernelBuild", BM_KernelBuild)
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(3)
-        ->UseRealTime();
+    for (const bool cold : {true, false}) {
+        benchmark::RegisterBenchmark(cold ? "BM_KernelBuild/cold" : "BM_KernelBuild/pocl_cache",
+                                     BM_KernelBuild, cold)
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(3)
+            ->UseRealTime();
+    }
 }
 
 const int kRegistered = (register_all(), 0);

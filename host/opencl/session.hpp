@@ -19,7 +19,8 @@ namespace lidar_refine::opencl {
 
 class Session {
   public:
-    /// Opens the device `options` selects. Throws NoDeviceError or OpenClError.
+    /// Opens the device `options` selects. Throws NoDeviceError, InvalidParameter (work-group
+    /// size above the device limit) or OpenClError.
     explicit Session(const OpenClOptions& options);
 
     cl_context context() const { return device_->context(); }
@@ -36,11 +37,6 @@ class Session {
 
     /// Blocks until every enqueued command has finished.
     void finish();
-
-    template <class T>
-    Buffer<T> buffer() const {
-        return Buffer<T>(context());
-    }
 
   private:
     std::shared_ptr<DeviceContext> device_;
