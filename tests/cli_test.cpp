@@ -132,6 +132,37 @@ TEST(CliRefine, SmoothingKeepsOtherClassesAndIsDeterministic) {
     }
 }
 
+TEST(CliRefine, DefaultStepsInsertPointsAfterTheOriginals) {
+    TempDir dir("cli_all_steps");
+    ASSERT_EQ(run_cli("synth two-blocks " + dir.file("in.las") +
+                      " --sampling scanlines --noise 0.05 --seed 7 --quiet")
+                  .exit_code,
+              0);
+    const auto r = run_cli("refine " + dir.file("in.las") + " " + dir.file("out.las") +
+                           " --backend serial --report " + dir.file("r.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const PointCloud input = read_point_cloud(dir.file("in.las"));
+    const PointCloud output = read_point_cloud(dir.file("out.las"));
+    ASSERT_GT(output.size(), input.size());
+    EXPECT_EQ(output.original_count, output.size());  // a file read back has no inserted points
+    ASSERT_EQ(output.labels.size(), output.size());
+    for (std::size_t i = 0; i < input.size(); ++i) {
+        ASSERT_TRUE(output.labels[i] == PointLabel::kInterior ||
+                    output.labels[i] == PointLabel::kBoundary)
+            << i;
+    }
+    for (std::size_t i = input.size(); i < output.size(); ++i) {
+        ASSERT_TRUE(output.labels[i] == PointLabel::kInsertedInterior ||
+                    output.labels[i] == PointLabel::kInsertedBoundary ||
+                    output.labels[i] == PointLabel::kInsertedFeature)
+            << i;
+    }
+    const std::string report = testing::read_file_bytes(dir.file("r.json"));
+    EXPECT_NE(report.find("\"points_after_upsampling\""), std::string::npos) << report;
+    EXPECT_NE(report.find("\"steps_run\": \"smooth upsample enhance\""), std::string::npos)
+        << report;
+}
+
 TEST(CliRefine, RefusesBadStepsAndParameters) {
     TempDir dir("cli_refine_bad");
     ASSERT_EQ(run_cli("synth plane " + dir.file("p.ply") + " --quiet").exit_code, 0);
@@ -150,7 +181,7 @@ TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
     std::ofstream(dir.file("dups.xyz")) << "1 1 1\n1 1 1\n1 1 1\n2 1 1\n";
     for (const char* name : {"one", "dups"}) {
         const auto r = run_cli("refine " + dir.file(std::string(name) + ".xyz") + " " +
-                               dir.file(std::string(name) + "_out.xyz") + " --steps smooth");
+                               dir.file(std::string(name) + "_out.xyz") + " --steps smooth --backend serial");
         EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
         EXPECT_TRUE(file_exists(dir.file(std::string(name) + "_out.xyz"))) << name;
     }

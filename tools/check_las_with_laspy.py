@@ -10,7 +10,8 @@ usage: check_las_with_laspy.py CLI_PATH WORK_DIR
 3. `CLI_PATH refine in.las refined.las --steps smooth` must keep every attribute of every
    point but x, y, z, and x, y, z too for the points of classes it did not refine.
 4. `CLI_PATH synth two-blocks synth.las` refined with `--steps smooth` must give a file laspy
-   reads, with NormalX/Y/Z (unit length) and label fields after the input's own.
+   reads, with NormalX/Y/Z (unit length) and label fields after the input's own; refined with
+   every step, exactly the inserted points (after the originals) carry the synthetic flag.
 
 Prints what it checked; exits 1 on any mismatch (or when laspy or numpy cannot be imported).
 """
@@ -188,6 +189,22 @@ def check_synth(cli, work):
         labels = np.asarray(las["label"])
         check(labels.min() >= 0 and labels.max() <= 4, "labels in 0..4")
         check(np.count_nonzero(labels == 1) > 0, "some points are labelled boundary")
+
+    # All steps: inserted points follow the originals, flagged synthetic and labelled inserted.
+    full = os.path.join(work, "synth_full.las")
+    if not run(cli, "refine", target, full, "--backend", "serial", "--quiet"):
+        return
+    a, b = laspy.read(target), laspy.read(full)
+    n = a.header.point_count
+    check(b.header.point_count > n, f"up-sampling inserts points ({n} -> {b.header.point_count})")
+    synthetic = np.asarray(b.synthetic).astype(bool)
+    labels = np.asarray(b["label"])
+    check(not synthetic[:n].any() and synthetic[n:].all(),
+          "exactly the inserted points carry the synthetic flag")
+    check(np.all(labels[n:] >= 2) and np.all(labels[:n] <= 1),
+          "inserted points are labelled 2-4, originals 0-1")
+    check(np.array_equal(np.asarray(a.gps_time), np.asarray(b.gps_time)[:n]),
+          "originals keep their GPS time and order")
 
 
 def main():

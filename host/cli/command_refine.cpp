@@ -17,33 +17,22 @@
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"
+#include "lidar_refine/upsample.hpp"
 
 namespace lidar_refine::cli {
 namespace {
 
-struct Steps {
-    bool smooth = false;
-    bool upsample = false;
-    bool enhance = false;
-};
-
-// Steps the engine provides in this version; others are refused rather than silently skipped.
-constexpr bool kUpsamplingAvailable = false;
-
-Steps parse_steps(const std::string& text) {
-    Steps steps;
+RefineSteps parse_steps(const std::string& text) {
+    RefineSteps steps{false, false, false};
     std::stringstream stream(text);
     std::string item;
     while (std::getline(stream, item, ',')) {
         if (item == "smooth") {
             steps.smooth = true;
-        } else if (item == "upsample" || item == "enhance") {
-            if (!kUpsamplingAvailable) {
-                throw UsageError("--steps: step '" + item +
-                                 "' is not available in this version of lidar-refine (only "
-                                 "'smooth' is); run with --steps smooth");
-            }
-            (item == "upsample" ? steps.upsample : steps.enhance) = true;
+        } else if (item == "upsample") {
+            steps.upsample = true;
+        } else if (item == "enhance") {
+            steps.enhance = true;
         } else {
             throw UsageError("--steps: '" + item + "' is not one of smooth, upsample, enhance");
         }
@@ -100,7 +89,7 @@ int run_refine(const std::vector<std::string>& args) {
         throw UsageError("refine: expected INPUT OUTPUT, got " + std::to_string(positional.size()) +
                          " arguments");
     }
-    const Steps steps = parse_steps(options.steps);
+    const RefineSteps steps = parse_steps(options.steps);
     options.params.validate();
     const bool classes_given = !options.classes.empty();
     const auto classes =
@@ -123,11 +112,8 @@ int run_refine(const std::vector<std::string>& args) {
     run.input_points = input.size();
     run.selected_points = selected.size();
     run.read_seconds = read_seconds;
-    if (steps.smooth) {
-        run.smoothing =
-            smooth_point_cloud(work, options.params, *backend, make_progress(options.quiet));
-        run.smoothed = true;
-    }
+    run.refine =
+        refine_point_cloud(work, options.params, *backend, steps, make_progress(options.quiet));
     const PointCloud output = merge_refined(input, selected, work);
     WriteOptions write;
     write.ply_binary = !options.ply_ascii;
@@ -137,11 +123,6 @@ int run_refine(const std::vector<std::string>& args) {
     run.write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
     run.output_points = output.size();
-    run.params = options.params;
-    if (run.smoothing.spacing > 0.0) {
-        run.params = options.params.resolve(run.smoothing.spacing);
-        run.params_resolved = true;
-    }
     if (!options.report_path.empty()) write_refine_report(options.report_path, run);
     if (!options.quiet) print_refine_summary(run);
     return 0;

@@ -39,9 +39,23 @@ void write_params(JsonWriter& json, const RefineParams& p) {
     json.end_object();
 }
 
+void write_upsampling(JsonWriter& json, const UpsamplingReport& u, const char* step) {
+    json.begin_object()
+        .field("name", u.name.empty() ? std::string(step) : u.name)
+        .field("step", step)
+        .field("seconds", u.seconds)
+        .field("visited", u.visited)
+        .field("inserted", u.inserted)
+        .field("capped", u.capped)
+        .field("skipped_gaps", u.skipped_gaps)
+        .end_object();
+}
+
 }  // namespace
 
 void write_refine_report(const std::string& path, const RefineRun& run) {
+    const RefineReport& r = run.refine;
+    const SmoothingReport& s = r.smoothing;
     JsonWriter json;
     json.begin_object();
     json.field("input", run.input_path).field("output", run.output_path);
@@ -49,18 +63,30 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
         .field("refined_points", run.selected_points)
         .field("output_points", run.output_points)
         .field("inserted_points", run.output_points - run.input_points);
-    json.field("backend", run.smoothing.backend);
-    json.field("spacing_m", run.smoothing.spacing)
-        .field("spacing_estimated", run.smoothing.spacing_estimated)
-        .field("duplicate_points", run.smoothing.duplicates)
-        .field("normals_estimated", run.smoothing.normals_estimated)
-        .field("roof_blocks", run.smoothing.roof_blocks)
-        .field("boundary_points", run.smoothing.boundary_points);
-    json.field("parameters_resolved", run.params_resolved);
-    write_params(json, run.params);
+    json.begin_object("table3")
+        .field("input_points", r.input_points)
+        .field("smoothing_seconds", r.smoothing_seconds)
+        .field("upsampling_seconds", r.upsampling_seconds)
+        .field("points_after_upsampling", r.upsampled_points)
+        .field("enhancing_seconds", r.enhancing_seconds)
+        .field("output_points", r.output_points)
+        .end_object();
+    json.field("backend", s.backend);
+    json.field("spacing_m", s.spacing)
+        .field("spacing_estimated", s.spacing_estimated)
+        .field("duplicate_points", s.duplicates)
+        .field("normals_estimated", s.normals_estimated)
+        .field("roof_blocks", s.roof_blocks)
+        .field("boundary_points", s.boundary_points)
+        .field("boundary_moved", s.boundary_moved)
+        .field("interior_followed", s.interior_followed);
+    json.field("steps_run", std::string(r.smoothed ? "smooth " : "") +
+                                (r.upsampled ? "upsample " : "") + (r.enhanced ? "enhance" : ""));
+    json.field("parameters_resolved", s.spacing > 0.0);
+    write_params(json, r.params);
     json.begin_array("stages");
     json.begin_object().field("name", "read").field("seconds", run.read_seconds).end_object();
-    for (const auto& stage : run.smoothing.stages) {
+    for (const auto& stage : s.stages) {
         json.begin_object()
             .field("name", stage.name)
             .field("step", "smooth")
@@ -69,6 +95,20 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
             .field("points", stage.points)
             .field("changed", stage.changed)
             .end_object();
+    }
+    if (r.upsampled) {
+        write_upsampling(json, r.interior_upsampling, "upsample");
+        write_upsampling(json, r.boundary_upsampling, "upsample");
+    }
+    if (r.enhanced) {
+        json.begin_object()
+            .field("name", "feature_detection")
+            .field("step", "enhance")
+            .field("interior_features", r.enhancing.interior_features)
+            .field("boundary_features", r.enhancing.boundary_features)
+            .end_object();
+        write_upsampling(json, r.enhancing.interior, "enhance");
+        write_upsampling(json, r.enhancing.boundary, "enhance");
     }
     json.begin_object().field("name", "write").field("seconds", run.write_seconds).end_object();
     json.end_array();
@@ -79,18 +119,21 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
 }
 
 void print_refine_summary(const RefineRun& run) {
+    const RefineReport& r = run.refine;
+    const SmoothingReport& s = r.smoothing;
     std::printf("refine: %s: %zu points, %zu refined (%s backend)\n", run.input_path.c_str(),
-                run.input_points, run.selected_points, run.smoothing.backend.c_str());
-    if (run.smoothed) {
-        const auto& s = run.smoothing;
-        std::printf("  spacing %.4g m%s, %zu roof blocks, %zu boundary points, %zu duplicates\n",
-                    s.spacing, s.spacing_estimated ? " (estimated)" : "", s.roof_blocks,
-                    s.boundary_points, s.duplicates);
-        std::printf("  smoothing %.3f s:", s.total_seconds);
-        for (const auto& stage : s.stages) {
-            std::printf(" %s %.3f s;", stage.name.c_str(), stage.seconds);
-        }
-        std::printf("\n");
+                run.input_points, run.selected_points, s.backend.c_str());
+    std::printf("  spacing %.4g m%s, %zu roof blocks, %zu boundary points, %zu duplicates\n",
+                s.spacing, s.spacing_estimated ? " (estimated)" : "", s.roof_blocks,
+                s.boundary_points, s.duplicates);
+    if (r.smoothed) std::printf("  smooth    %8.3f s\n", r.smoothing_seconds);
+    if (r.upsampled) {
+        std::printf("  upsample  %8.3f s  %zu -> %zu points\n", r.upsampling_seconds,
+                    r.input_points, r.upsampled_points);
+    }
+    if (r.enhanced) {
+        std::printf("  enhance   %8.3f s  %zu -> %zu points\n", r.enhancing_seconds,
+                    r.upsampled_points, r.output_points);
     }
     std::printf("  %zu points (%zu inserted) -> %s\n", run.output_points,
                 run.output_points - run.input_points, run.output_path.c_str());

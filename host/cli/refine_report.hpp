@@ -4,7 +4,7 @@
 #include <string>
 
 #include "lidar_refine/params.hpp"
-#include "lidar_refine/refine.hpp"
+#include "lidar_refine/upsample.hpp"
 
 namespace lidar_refine::cli {
 
@@ -16,10 +16,7 @@ struct RefineRun {
     std::size_t output_points = 0;
     double read_seconds = 0.0;
     double write_seconds = 0.0;
-    bool smoothed = false;
-    SmoothingReport smoothing;
-    RefineParams params;           ///< the parameters used
-    bool params_resolved = false;  ///< lengths in params are metres (else 0 = derived)
+    RefineReport refine;  ///< what refine_point_cloud did, parameters used included
 };
 
 /// Writes the run as JSON to `path` (atomically).

@@ -7,9 +7,10 @@
 /// double precision: points are visited in index order and every inserted point enters the
 /// search structure at once, so the result is deterministic and serves as the yardstick of a
 /// parallel batched version. Inserted points are appended after the existing ones with a unit
-/// normal, a label (kInsertedInterior, kInsertedBoundary, kInsertedFeature), the roof block of
-/// the point that inserted them, and, through append_inserted_point, the source record of the
-/// nearest original point (so LAS output copies its attributes).
+/// normal, a label (kInsertedInterior, kInsertedBoundary, kInsertedFeature) and, through
+/// append_inserted_point, the source record, class and roof block of the nearest original point
+/// (so LAS output copies its attributes); points inserted along a boundary take the roof block
+/// of the boundary point that inserted them. Positions are metres in the cloud's local frame.
 ///
 /// Stage functions take resolved parameters (RefineParams::resolve: lengths in metres, > 0)
 /// and throw InvalidParameter otherwise; refine_point_cloud resolves them itself.
@@ -37,8 +38,8 @@ struct UpsamplingReport {
     double seconds = 0.0;          ///< wall-clock time, search structures included
 };
 
-/// SPEC 3.1 (paper 5.1): interior gap filling. One pass over the original interior points
-/// (label kInterior, index < original_count) in index order. For each point p: project
+/// SPEC 3.1 (paper 5.1): interior gap filling. One pass over the interior points (label
+/// kInterior, then inserted ones as they are appended) in index order. For each point p: project
 /// N_gamma(p) (any label) on p's tangent plane; while the largest untried angular gap exceeds
 /// theta_c, take the nearest point q of N_gamma_max(p) \ N_gamma(p) whose projected angle lies
 /// inside the gap at least theta_min from both edges, move the base point
@@ -50,28 +51,31 @@ struct UpsamplingReport {
 ///
 /// Needs normals and labels (InputError without them, or when original_count is 0 for a
 /// non-empty cloud); throws InvalidParameter when params are invalid or not resolved.
-/// Differs from the paper: a base point nearer than params.min_separation * gamma to an
-/// existing point is not inserted (docs/decisions.md, "Interior gap filling"; 0 restores the
-/// paper's rule); a gap must exceed theta_c by 1e-9 rad (a regular grid's exact 90-degree gaps
+/// Differs from the paper: a point whose base or projected position lies nearer than
+/// params.min_separation * gamma to an existing point is not inserted (docs/decisions.md,
+/// "Interior gap filling"; 0 restores the paper's rule); a gap must exceed theta_c by 1e-9 rad (a regular grid's exact 90-degree gaps
 /// stay closed); a gap is tried once per point, even when the inserted point lands outside
 /// N_gamma(p), so the loop cannot repeat itself.
 UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& params);
 
 /// SPEC 3.2 (paper 5.2): boundary gap filling along the boundary lines, in 1D. One pass over
-/// the original boundary points (label kBoundary) in index order; only same-block boundary
-/// points take part. A side (+d_b, then -d_b) is open when no such point within gamma (3D)
-/// lies within theta_c / 2 of it; the end point q is the nearest one on that side in
-/// (gamma, gamma_max]; the base point moves onto the bilaterally averaged boundary line under
-/// d_b when that move is no longer than under d_q, and is inserted with label
-/// kInsertedBoundary, normal n_b, direction d_b and b's roof block. docs/decisions.md records
-/// the rule and why.
+/// the boundary points (label kBoundary, then inserted ones as they are appended) in index
+/// order; only boundary points of the same roof block within gamma_max (3D) take part. A side
+/// (+d_b, then -d_b) is open when none of them lies on it (within theta_c / 2 of the side's
+/// direction) at most gamma along d_b; the end point q is the nearest one on that side farther
+/// than gamma along d_b; the base point b + min(1/2, gamma / t_q) (q - b) (t_q: q's distance
+/// along d_b) moves onto the bilaterally averaged boundary line under d_b when that move is no
+/// longer than under d_q, and is inserted unless a point lies within gamma / 2 (label
+/// kInsertedBoundary, normal n_b, direction d_b, b's roof block). docs/decisions.md, "Boundary
+/// gap filling: the 1D rule", records the rule and why.
 ///
 /// `directions` holds the boundary direction of each point (smooth_point_cloud's out-parameter:
 /// unit for boundary points, (0, 0, 0) otherwise); it may be shorter than the cloud (points
 /// inserted since have none) and on return has one entry per point. Needs normals, labels and
-/// roof blocks (InputError), and throws InputError when `directions` is longer than the cloud.
+/// roof blocks (InputError), and throws InputError when `directions` is longer than the cloud
+/// or holds a non-finite entry; InvalidParameter as upsample_interior.
 /// Differs from the paper: the paper reuses the 2D angular detector on boundary neighbours,
-/// which on a straight line always sees a gap of pi; the 1D side rule is SPEC's restatement.
+/// which on a line always sees a gap of pi; the 1D side rule is SPEC's restatement.
 UpsamplingReport upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                    const UpsamplingParams& params);
 
@@ -84,17 +88,18 @@ struct EnhanceReport {
     double seconds = 0.0;               ///< detection and both fillings
 };
 
-/// SPEC 3.3 (paper 5.3): feature enhancing. Interior (non-boundary) point p is next to a
-/// feature when its same-normal interior neighbourhood within gamma (interior points with
-/// 1 - <n_p, n_i> < 1 - cos sigma_g) shows an angular gap > theta_c that its whole N_gamma(p)
-/// does not: a ridge or ravine (normals differ) or a rim (boundary points beyond). Around those
-/// points the gaps are filled as in upsample_interior with radius gamma_e and end points in
-/// (gamma_e, gamma_max], neighbourhoods drawn from the whole cloud. Boundary
-/// point b is next to a corner when a side of d_b holds same-block boundary points within gamma
-/// but none with a direction within sigma_g of d_b; those are filled as in upsample_boundary at
-/// gamma_e. Both sets are found before anything is inserted; an inserted point (label
-/// kInsertedFeature; along a boundary it keeps n_b and d_b) joins its set when it passes the
-/// same test, and is then filled in turn.
+/// SPEC 3.3 (paper 5.3): feature enhancing, after gap filling. Interior (non-boundary) point p
+/// is next to a feature when its same-normal interior neighbourhood within gamma (interior
+/// points with 1 - <n_p, n_i> < 1 - cos sigma_g) shows an angular gap > theta_c that its whole
+/// N_gamma(p) does not: a ridge or ravine (normals differ) or a rim (boundary points beyond).
+/// Around those points gaps are filled as in upsample_interior with radius gamma_e, end points
+/// in (gamma_e, gamma_max] and enhance.min_separation * gamma_e, neighbourhoods drawn from the
+/// whole cloud. Boundary points pass the same test with directions instead of normals (a line
+/// always leaves a gap of about pi), so every boundary line is then refined as in
+/// upsample_boundary at gamma_e. Both sets are found before anything is inserted; an inserted
+/// point (label kInsertedFeature; along a boundary it keeps n_b, d_b and b's block) joins its
+/// set, and is filled in turn, when it passes the same test within gamma of the feature point
+/// its chain started from.
 ///
 /// `directions` as in upsample_boundary. Needs normals, labels and roof blocks (InputError);
 /// InvalidParameter when a parameter is invalid or unresolved, or gamma_e >= gamma. Does
@@ -102,8 +107,8 @@ struct EnhanceReport {
 /// Differs from the paper (docs/decisions.md, "Feature enhancing", has the measurements): the
 /// filtered gap must also exceed the unfiltered one (gaps sampling left open are not
 /// features), the same-normal neighbourhood leaves boundary points out (so rims are features
-/// of the interior too), and inserted points join the set only when they pass the test (joining
-/// unconditionally spreads the fine sampling over whole roofs).
+/// of the interior too), inserted points join only as said above (joining unconditionally
+/// spreads the fine sampling over whole roofs), and new points keep min_separation.
 EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                const UpsamplingParams& params,
                                const FeatureEnhanceParams& enhance);
