@@ -6,6 +6,7 @@
 #include <string>
 
 #include "lidar_refine/error.hpp"
+#include "stage_functions.hpp"
 #include "stage_lists.hpp"
 
 namespace lidar_refine {
@@ -53,8 +54,15 @@ std::size_t count_changed(const std::vector<Eigen::Vector3d>& a,
 void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend) {
     params.validate();
     require_resolved("normals.radius", params.radius);
-    const NeighbourLists lists =
-        radius_or_knn_lists(cloud.positions, params.radius, static_cast<std::size_t>(params.k));
+    estimate_normals_with_lists(
+        cloud, params, backend,
+        radius_or_knn_lists(cloud.positions, params.radius, static_cast<std::size_t>(params.k)));
+}
+
+void estimate_normals_with_lists(PointCloud& cloud, const NormalParams& params, Backend& backend,
+                                 const NeighbourLists& lists) {
+    params.validate();
+    require_resolved("normals.radius", params.radius);
     std::vector<Eigen::Vector3d> normals;
     backend.estimate_normals(cloud.positions, lists, normals);
     cloud.normals = std::move(normals);
@@ -67,10 +75,19 @@ BoundaryDetection detect_boundary(PointCloud& cloud, const BoundaryParams& param
     require_resolved("boundary.height_tolerance", params.height_tolerance);
     require_resolved("boundary.max_radius", params.max_radius);
     require_normals(cloud, "detect_boundary");
-    // Twice the minimum leaves room for candidates the height filter drops.
-    const NeighbourLists lists =
+    return detect_boundary_with_lists(
+        cloud, params, backend,
         radius_lists_with_minimum(cloud.positions, params.radius, params.max_radius,
-                                  2 * static_cast<std::size_t>(params.min_neighbours));
+                                  boundary_candidate_minimum(params)));
+}
+
+BoundaryDetection detect_boundary_with_lists(PointCloud& cloud, const BoundaryParams& params,
+                                             Backend& backend, const NeighbourLists& lists) {
+    params.validate();
+    require_resolved("boundary.radius", params.radius);
+    require_resolved("boundary.height_tolerance", params.height_tolerance);
+    require_resolved("boundary.max_radius", params.max_radius);
+    require_normals(cloud, "detect_boundary");
     BoundaryDetection detection;
     backend.detect_boundary(cloud.positions, cloud.normals, lists, params, detection);
     cloud.labels.resize(cloud.size());
@@ -86,7 +103,17 @@ void smooth_normals(PointCloud& cloud, const NormalSmoothingParams& params, Back
     require_resolved("normal_smoothing.sigma_f", params.sigma_f);
     require_normals(cloud, "smooth_normals");
     if (params.iterations == 0 || cloud.empty()) return;
-    const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
+    smooth_normals_with_lists(cloud, params, backend,
+                              radius_lists_with_self(cloud.positions, params.radius));
+}
+
+void smooth_normals_with_lists(PointCloud& cloud, const NormalSmoothingParams& params,
+                               Backend& backend, const NeighbourLists& lists) {
+    params.validate();
+    require_resolved("normal_smoothing.radius", params.radius);
+    require_resolved("normal_smoothing.sigma_f", params.sigma_f);
+    require_normals(cloud, "smooth_normals");
+    if (params.iterations == 0 || cloud.empty()) return;
     std::vector<Eigen::Vector3d> next;
     for (int it = 0; it < params.iterations; ++it) {
         backend.smooth_normals(cloud.positions, cloud.normals, lists, params, next);
@@ -101,7 +128,17 @@ std::size_t smooth_positions(PointCloud& cloud, const PositionSmoothingParams& p
     require_resolved("position_smoothing.sigma_f", params.sigma_f);
     require_normals(cloud, "smooth_positions");
     if (params.iterations == 0 || cloud.empty()) return 0;
-    const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
+    return smooth_positions_with_lists(cloud, params, backend,
+                                       radius_lists_with_self(cloud.positions, params.radius));
+}
+
+std::size_t smooth_positions_with_lists(PointCloud& cloud, const PositionSmoothingParams& params,
+                                        Backend& backend, const NeighbourLists& lists) {
+    params.validate();
+    require_resolved("position_smoothing.radius", params.radius);
+    require_resolved("position_smoothing.sigma_f", params.sigma_f);
+    require_normals(cloud, "smooth_positions");
+    if (params.iterations == 0 || cloud.empty()) return 0;
     const std::vector<Eigen::Vector3d> start = cloud.positions;
     std::vector<Eigen::Vector3d> next;
     for (int it = 0; it < params.iterations; ++it) {

@@ -5,6 +5,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "stage_functions.hpp"
 #include "stage_lists.hpp"
 
 namespace lidar_refine {
@@ -50,8 +51,18 @@ std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params)
             "resolved (RefineParams::resolve), got " +
             std::to_string(params.radius) + " and " + std::to_string(params.height_tolerance));
     }
+    return compute_roof_blocks_with_lists(cloud, params,
+                                          radius_lists_with_self(cloud.positions, params.radius));
+}
+
+std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryParams& params,
+                                           const NeighbourLists& lists) {
     const std::size_t n = cloud.size();
-    const NeighbourLists lists = radius_lists_with_self(cloud.positions, params.radius);
+    if (lists.point_count() != n) {
+        throw InputError("roof_blocks: neighbour lists for " +
+                         std::to_string(lists.point_count()) + " points, the cloud has " +
+                         std::to_string(n));
+    }
     DisjointSets sets(n);
     for (std::size_t i = 0; i < n; ++i) {
         for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
