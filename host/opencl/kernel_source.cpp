@@ -2,7 +2,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -31,20 +30,32 @@ std::string raw_source(const std::string& file) {
     throw Error("opencl: no embedded kernel source '" + file + "'");
 }
 
+// The header named by a line `#include "name"` (spaces allowed around `#`), or "" for any other
+// line. A hand-written match: std::regex trips GCC 12's -Wmaybe-uninitialized under sanitizers.
+std::string included_header(const std::string& line) {
+    std::size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line[i] != '#') return {};
+    i = line.find_first_not_of(" \t", i + 1);
+    if (i == std::string::npos || line.compare(i, 7, "include") != 0) return {};
+    i = line.find_first_not_of(" \t", i + 7);
+    if (i == std::string::npos || line[i] != '"') return {};
+    const std::size_t end = line.find('"', i + 1);
+    if (end == std::string::npos || end == i + 1) return {};
+    return line.substr(i + 1, end - i - 1);
+}
+
 void expand(const std::string& file, int depth, std::set<std::string>& included, std::string& out) {
     if (depth > kMaxIncludeDepth) {
         throw Error("opencl: includes nested deeper than " + std::to_string(kMaxIncludeDepth) +
                     " at '" + file + "'");
     }
-    static const std::regex include_line(R"re(^\s*#\s*include\s*"([^"]+)".*$)re");
     std::istringstream lines(raw_source(file));
     std::string line;
     // Line 0 is the `#line 1` marker, so the k-th line read after it is line k of the file.
     int number = 0;
-    std::smatch match;
     while (std::getline(lines, line)) {
-        if (number > 0 && std::regex_match(line, match, include_line)) {
-            const std::string header = match[1];
+        const std::string header = number > 0 ? included_header(line) : std::string();
+        if (!header.empty()) {
             if (included.insert(header).second) expand(header, depth + 1, included, out);
             out += "#line " + std::to_string(number + 1) + " \"" + file + "\"\n";
         } else {
