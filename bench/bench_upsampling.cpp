@@ -46,8 +46,7 @@ const Prepared& prepared() {
         slot->upsampled = slot->smoothed;
         slot->upsampled_directions = slot->directions;
         lr::upsample_interior(slot->upsampled, slot->params.upsampling);
-        lr::upsample_boundary(slot->upsampled, slot->upsampled_directions,
-                              slot->params.upsampling);
+        lr::upsample_boundary(slot->upsampled, slot->upsampled_directions, slot->params.upsampling);
     }
     return *slot;
 }
@@ -91,7 +90,8 @@ void BM_BoundaryUpsampling(benchmark::State& state) {
 void BM_FeatureEnhancing(benchmark::State& state) {
     const Prepared& p = prepared();
     run_step(state, p.upsampled, p.upsampled_directions, [&](lr::PointCloud& c, auto& d) {
-        const lr::EnhanceReport r = lr::enhance_features(c, d, p.params.upsampling, p.params.enhance);
+        const lr::EnhanceReport r =
+            lr::enhance_features(c, d, p.params.upsampling, p.params.enhance);
         return r.interior.inserted + r.boundary.inserted;
     });
 }

@@ -120,8 +120,9 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
     const RefineParams p = params.resolve(report.smoothing.spacing);
     report.params = p;
     if (steps.upsample) {
-        report.interior_upsampling = announced(progress, "interior_upsampling",
-                                               [&] { return upsample_interior(cloud, p.upsampling); });
+        report.interior_upsampling = announced(progress, "interior_upsampling", [&] {
+            return upsample_interior(cloud, p.upsampling);
+        });
         report.boundary_upsampling = announced(progress, "boundary_upsampling", [&] {
             return upsample_boundary(cloud, directions, p.upsampling);
         });

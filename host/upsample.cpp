@@ -138,9 +138,9 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
     enhance.validate();
     require_resolved("enhance.gamma_enhance", enhance.gamma_enhance);
     if (!(enhance.gamma_enhance < params.gamma)) {
-        throw InvalidParameter("params: enhance.gamma_enhance = " +
-                               format_value(enhance.gamma_enhance) +
-                               " is outside (0, gamma) with gamma = " + format_value(params.gamma));
+        throw InvalidParameter(
+            "params: enhance.gamma_enhance = " + format_value(enhance.gamma_enhance) +
+            " is outside (0, gamma) with gamma = " + format_value(params.gamma));
     }
     require_cloud(cloud, true, "enhance_features");
     require_directions(cloud, directions, "enhance_features");
@@ -157,8 +157,8 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
         report.boundary_features = counts.boundary_features;
         report.interior = make_report("interior_enhancing", counts.interior,
                                       counts.detection_seconds + counts.interior_seconds);
-        report.boundary = make_report("boundary_enhancing", counts.boundary,
-                                      counts.boundary_seconds);
+        report.boundary =
+            make_report("boundary_enhancing", counts.boundary, counts.boundary_seconds);
     }
     directions.resize(cloud.size(), Eigen::Vector3d::Zero());
     report.seconds = seconds_since(start);

@@ -15,8 +15,8 @@
 namespace lidar_refine {
 namespace {
 
-constexpr double kGamma = 0.5;               // gamma = s, metres
-constexpr double kStep = 0.75 * kGamma;       // node spacing of the test grids
+constexpr double kGamma = 0.5;           // gamma = s, metres
+constexpr double kStep = 0.75 * kGamma;  // node spacing of the test grids
 constexpr int kColumns = 48;
 
 // Boundary row y = 0 of a 48-column grid with runs of three missing nodes: each run leaves a

@@ -82,10 +82,10 @@ void expect_bounded(const UpsamplingReport& pass, int cap) {
 
 void expect_sane(const PointCloud& cloud, const RefineReport& report, int cap) {
     EXPECT_EQ(report.output_points, cloud.size());
-    EXPECT_EQ(report.output_points,
-              report.input_points + report.interior_upsampling.inserted +
-                  report.boundary_upsampling.inserted + report.enhancing.interior.inserted +
-                  report.enhancing.boundary.inserted);
+    EXPECT_EQ(report.output_points, report.input_points + report.interior_upsampling.inserted +
+                                        report.boundary_upsampling.inserted +
+                                        report.enhancing.interior.inserted +
+                                        report.enhancing.boundary.inserted);
     expect_bounded(report.interior_upsampling, cap);
     expect_bounded(report.boundary_upsampling, cap);
     expect_bounded(report.enhancing.interior, cap);

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "lidar_refine/error.hpp"
+#include "lidar_refine/io.hpp"
+#include "lidar_refine/neighbours.hpp"
 #include "lidar_refine/synth.hpp"
 #include "lidar_refine/upsample.hpp"
 #include "support/reference_fixtures.hpp"
@@ -49,7 +51,8 @@ TEST(GapsVersusHoles, SmallHoleIsFilledOnThePlane) {
     const RefineReport report = testing::refine_with(cloud, kSpacing, smooth_and_upsample());
     for (std::size_t i = 0; i < report.input_points; ++i) {
         if ((cloud.positions[i] - kCentre).norm() < 3.0 * kSpacing) {
-            ASSERT_FALSE(is_boundary(cloud.labels[i])) << testing::describe_point(cloud.positions[i]);
+            ASSERT_FALSE(is_boundary(cloud.labels[i]))
+                << testing::describe_point(cloud.positions[i]);
         }
     }
     EXPECT_GT(report.interior_upsampling.inserted, 0u);
@@ -144,6 +147,27 @@ TEST_P(Fig8Test, EndsNearGammaAndKeepsBoundaries) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperGammas, Fig8Test, ::testing::Values(2.0, 1.3, 1.0));
+
+// Attribute policy: an inserted point carries the source record (and class) of the original
+// point nearest to it, so a LAS writer copies that point's intensity, GPS time and flags.
+TEST(UpsampleInterior, InsertedPointsCarryTheNearestOriginalsRecord) {
+    const std::string path = ::testing::TempDir() + "upsampling_attributes.las";
+    write_point_cloud(path, make_scene("gable", SceneOptions{}).cloud);
+    PointCloud cloud = read_point_cloud(path);
+    ASSERT_TRUE(cloud.records);
+    const RefineReport report = testing::refine_with(cloud, kSpacing, RefineSteps{});
+    ASSERT_GT(cloud.size(), report.input_points);
+    const PointIndex originals(testing::positions_between(cloud, 0, cloud.original_count),
+                               SearchSpace::k3d);
+    std::vector<Neighbour> nearest;
+    for (std::size_t i = report.input_points; i < cloud.size(); ++i) {
+        originals.knn_search(cloud.positions[i], 1, nearest);
+        const std::size_t j = nearest.front().index;
+        ASSERT_EQ(cloud.source_index[i], cloud.source_index[j]) << i;
+        ASSERT_EQ(cloud.classification[i], cloud.classification[j]) << i;
+    }
+    validate_point_cloud(cloud, "test");
+}
 
 TEST(UpsampleInterior, RejectsUnresolvedAndBadParameters) {
     PointCloud cloud = testing::grid_cloud(5, 5, kSpacing);

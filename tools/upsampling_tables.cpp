@@ -89,7 +89,8 @@ struct Errors {
 // Distance of every point (labels ignored, inserted points included) to the true surface.
 Errors surface_errors(const lr::SceneTruth& truth, const lr::PointCloud& cloud) {
     std::vector<double> d;
-    for (std::size_t i = 0; i < cloud.size(); ++i) d.push_back(truth.distance_to_surface(cloud.world(i)));
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        d.push_back(truth.distance_to_surface(cloud.world(i)));
     Errors e;
     for (const double v : d) e.mean += v;
     e.mean /= static_cast<double>(d.size());
@@ -107,8 +108,9 @@ lr::SyntheticScene wedge(double keep, int seed) {
 }
 
 void table2_refined() {
-    std::printf("| Data set | points | s used (m) | output points | Original MD (m) | Refined MD (m) "
-                "| Original SD (m) | Refined SD (m) |\n");
+    std::printf(
+        "| Data set | points | s used (m) | output points | Original MD (m) | Refined MD (m) "
+        "| Original SD (m) | Refined SD (m) |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     const double keeps[] = {1.0, 0.2, 0.05};
     for (const bool shared : {true, false}) {
@@ -151,9 +153,10 @@ int main(int argc, char** argv) {
     std::printf("\n### Table 3, single buildings (%s/buildings, default parameters)\n\n",
                 folder.c_str());
     table3_real(folder);
-    std::printf("\n### Table 2, refined (smoothing, up-sampling and enhancing; mean of seeds "
-                "1-%d)\n\n",
-                kSeeds);
+    std::printf(
+        "\n### Table 2, refined (smoothing, up-sampling and enhancing; mean of seeds "
+        "1-%d)\n\n",
+        kSeeds);
     table2_refined();
     return 0;
 }

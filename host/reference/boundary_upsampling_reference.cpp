@@ -52,8 +52,7 @@ void LineGapFiller::fill(std::size_t b, PassCounts& counts) {
 // gamma apart along d_b covered, where their 3D distance is just over gamma.
 double LineGapFiller::along(const Eigen::Vector3d& offset, const Eigen::Vector3d& direction,
                             int sign) const {
-    return on_side(offset, direction, sign, cos_half_angle_) ? sign * offset.dot(direction)
-                                                             : -1.0;
+    return on_side(offset, direction, sign, cos_half_angle_) ? sign * offset.dot(direction) : -1.0;
 }
 
 bool LineGapFiller::side_covered(std::size_t b, const Eigen::Vector3d& centre,

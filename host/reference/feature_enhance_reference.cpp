@@ -3,8 +3,9 @@
 // neighbourhood does not have (a ridge, or a rim, beyond); a boundary point is a feature point
 // by the same test on its same-direction boundary neighbours, which every boundary line passes.
 // Both sets are found before anything is inserted, then filled at the finer radius gamma_e in
-// index order; an inserted point joins its set when it passes the same test.
-// docs/decisions.md ("Feature enhancing") gives the measurements behind each choice.
+// index order; an inserted point joins its set when it passes the same test within gamma of
+// the feature point its chain started from. docs/decisions.md ("Feature enhancing") gives the
+// measurements behind each choice.
 
 #include <chrono>
 #include <cmath>
@@ -72,12 +73,11 @@ class FeatureDetector {
             const Eigen::Vector3d& d = state_.directions()[nb.index];
             if (1.0 - std::abs(direction.dot(d)) < 1.0 - cos_sigma_g_) similar_.push_back(nb);
         }
-        gaps_.compute(centre, tangent_frame(normal), state_.positions(), similar_,
-                      coincident_sq_);
+        gaps_.compute(centre, tangent_frame(normal), state_.positions(), similar_, coincident_sq_);
         return gaps_.largest() > theta_c_ + kGapTolerance;
     }
 
-private:
+  private:
     const InsertionState& state_;
     double radius_, cos_sigma_g_, theta_c_, coincident_sq_;
     std::vector<Neighbour> found_, all_, similar_;

@@ -72,8 +72,7 @@ class LineGapFiller {
     void fill(std::size_t b, PassCounts& counts);
 
   private:
-    double along(const Eigen::Vector3d& offset, const Eigen::Vector3d& direction,
-                 int sign) const;
+    double along(const Eigen::Vector3d& offset, const Eigen::Vector3d& direction, int sign) const;
     bool side_covered(std::size_t b, const Eigen::Vector3d& centre,
                       const Eigen::Vector3d& direction, int sign) const;
     bool try_end_points(std::size_t b, const Eigen::Vector3d& centre, int sign);

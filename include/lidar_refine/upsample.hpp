@@ -53,9 +53,9 @@ struct UpsamplingReport {
 /// non-empty cloud); throws InvalidParameter when params are invalid or not resolved.
 /// Differs from the paper: a point whose base or projected position lies nearer than
 /// params.min_separation * gamma to an existing point is not inserted (docs/decisions.md,
-/// "Interior gap filling"; 0 restores the paper's rule); a gap must exceed theta_c by 1e-9 rad (a regular grid's exact 90-degree gaps
-/// stay closed); a gap is tried once per point, even when the inserted point lands outside
-/// N_gamma(p), so the loop cannot repeat itself.
+/// "Interior gap filling"; 0 restores the paper's rule); a gap must exceed theta_c by 1e-9 rad (a
+/// regular grid's exact 90-degree gaps stay closed); a gap is tried once per point, even when the
+/// inserted point lands outside N_gamma(p), so the loop cannot repeat itself.
 UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& params);
 
 /// SPEC 3.2 (paper 5.2): boundary gap filling along the boundary lines, in 1D. One pass over
@@ -110,8 +110,7 @@ struct EnhanceReport {
 /// of the interior too), inserted points join only as said above (joining unconditionally
 /// spreads the fine sampling over whole roofs), and new points keep min_separation.
 EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
-                               const UpsamplingParams& params,
-                               const FeatureEnhanceParams& enhance);
+                               const UpsamplingParams& params, const FeatureEnhanceParams& enhance);
 
 /// Which steps refine_point_cloud runs (SPEC sections 2, 3.1-3.2, 3.3).
 struct RefineSteps {
@@ -122,21 +121,21 @@ struct RefineSteps {
 
 /// What refine_point_cloud did: the paper's Table 3 columns and each step's details.
 struct RefineReport {
-    std::size_t input_points = 0;       ///< IP-N
-    std::size_t upsampled_points = 0;   ///< US-N: points after up-sampling
-    std::size_t output_points = 0;      ///< OP-N: points after enhancing
-    double smoothing_seconds = 0.0;     ///< SM-T (preparation stages when smooth is off)
-    double upsampling_seconds = 0.0;    ///< US-T: interior + boundary up-sampling
-    double enhancing_seconds = 0.0;     ///< EU-T
+    std::size_t input_points = 0;      ///< IP-N
+    std::size_t upsampled_points = 0;  ///< US-N: points after up-sampling
+    std::size_t output_points = 0;     ///< OP-N: points after enhancing
+    double smoothing_seconds = 0.0;    ///< SM-T (preparation stages when smooth is off)
+    double upsampling_seconds = 0.0;   ///< US-T: interior + boundary up-sampling
+    double enhancing_seconds = 0.0;    ///< EU-T
     double total_seconds = 0.0;
-    bool smoothed = false;              ///< the smooth step ran
-    bool upsampled = false;             ///< the upsample step ran
-    bool enhanced = false;              ///< the enhance step ran
+    bool smoothed = false;   ///< the smooth step ran
+    bool upsampled = false;  ///< the upsample step ran
+    bool enhanced = false;   ///< the enhance step ran
     /// smooth_point_cloud's report; when the smooth step is off and a later step runs, the
     /// preparation it needs (spacing, normals if missing, roof blocks, boundary detection,
     /// boundary directions) with the same stage names.
     SmoothingReport smoothing;
-    RefineParams params;                ///< resolved parameters (unresolved if spacing is 0)
+    RefineParams params;  ///< resolved parameters (unresolved if spacing is 0)
     UpsamplingReport interior_upsampling;
     UpsamplingReport boundary_upsampling;
     EnhanceReport enhancing;
