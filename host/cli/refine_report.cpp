@@ -35,7 +35,9 @@ void write_params(JsonWriter& json, const RefineParams& p) {
         .field("gamma_max_m", p.upsampling.gamma_max)
         .field("gamma_enhance_m", p.enhance.gamma_enhance)
         .field("theta_min_deg", p.upsampling.theta_min_deg)
-        .field("max_insertions_per_point", p.upsampling.max_insertions_per_point);
+        .field("max_insertions_per_point", p.upsampling.max_insertions_per_point)
+        .field("min_separation", p.upsampling.min_separation)
+        .field("enhance_min_separation", p.enhance.min_separation);
     json.end_object();
 }
 
