@@ -1,11 +1,10 @@
 // The only file that includes nanoflann: everything else sees PointIndex and NeighbourLists.
 #include "lidar_refine/neighbours.hpp"
 
-#include <nanoflann.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nanoflann.hpp>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/parallel.hpp"

@@ -71,8 +71,7 @@ void validate_point_cloud(const PointCloud& cloud, const std::string& context) {
     }
     for (std::size_t i = 0; i < cloud.normals.size(); ++i) {
         if (!cloud.normals[i].allFinite()) {
-            throw InputError(context + ": point " + std::to_string(i) +
-                             " has a non-finite normal");
+            throw InputError(context + ": point " + std::to_string(i) + " has a non-finite normal");
         }
     }
 }
@@ -84,7 +83,8 @@ void append_inserted_point(PointCloud& cloud, const Eigen::Vector3d& position,
     cloud.positions.push_back(position);
     if (cloud.has_normals() || n == 0) cloud.normals.push_back(normal);
     if (cloud.has_labels() || n == 0) cloud.labels.push_back(label);
-    if (!cloud.roof_blocks.empty()) cloud.roof_blocks.push_back(cloud.roof_blocks[nearest_original]);
+    if (!cloud.roof_blocks.empty())
+        cloud.roof_blocks.push_back(cloud.roof_blocks[nearest_original]);
     if (!cloud.classification.empty()) {
         cloud.classification.push_back(cloud.classification[nearest_original]);
     }

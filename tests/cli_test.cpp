@@ -180,8 +180,9 @@ TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
     std::ofstream(dir.file("one.xyz")) << "500000.0 4000000.0 12.0\n";
     std::ofstream(dir.file("dups.xyz")) << "1 1 1\n1 1 1\n1 1 1\n2 1 1\n";
     for (const char* name : {"one", "dups"}) {
-        const auto r = run_cli("refine " + dir.file(std::string(name) + ".xyz") + " " +
-                               dir.file(std::string(name) + "_out.xyz") + " --steps smooth --backend serial");
+        const auto r =
+            run_cli("refine " + dir.file(std::string(name) + ".xyz") + " " +
+                    dir.file(std::string(name) + "_out.xyz") + " --steps smooth --backend serial");
         EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
         EXPECT_TRUE(file_exists(dir.file(std::string(name) + "_out.xyz"))) << name;
     }

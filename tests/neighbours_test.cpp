@@ -1,4 +1,6 @@
 // Neighbour search against a brute-force oracle: same sets, same (distance, index) order.
+#include "lidar_refine/neighbours.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <random>
 
 #include "lidar_refine/error.hpp"
-#include "lidar_refine/neighbours.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -63,9 +64,10 @@ TEST_P(NeighboursTest, RadiusMatchesBruteForceIncludingBoundaryDistance) {
         for (double r : {0.0, 1.0, 1.7}) {
             index.radius_search(points[q], r, found);
             auto expected = brute_sorted(points, points[q], GetParam());
-            expected.erase(std::remove_if(expected.begin(), expected.end(),
-                                          [r](const Neighbour& n) { return n.distance_sq > r * r; }),
-                           expected.end());
+            expected.erase(
+                std::remove_if(expected.begin(), expected.end(),
+                               [r](const Neighbour& n) { return n.distance_sq > r * r; }),
+                expected.end());
             expect_same(found, expected);
         }
     }

@@ -1,17 +1,19 @@
 // The point cloud model: local frame (D1), selection and merge of refined points, insertion.
+#include "lidar_refine/point_cloud.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "lidar_refine/classes.hpp"
 #include "lidar_refine/error.hpp"
-#include "lidar_refine/point_cloud.hpp"
 
 namespace lidar_refine {
 namespace {
 
 TEST(LocalFrame, OriginIsTheRoundedBoundingBoxCentre) {
-    // Box x [500000.2, 500010.9] -> centre 500005.55 -> 500006; y [4e6, 4e6+3] -> 4000001.5 -> 4000002.
+    // Box x [500000.2, 500010.9] -> centre 500005.55 -> 500006; y [4e6, 4e6+3] -> 4000001.5 ->
+    // 4000002.
     const std::vector<Eigen::Vector3d> world = {
         {500000.2, 4000000.0, 10.0}, {500010.9, 4000003.0, 12.4}, {500004.0, 4000001.0, 11.0}};
     const PointCloud cloud = make_point_cloud(world);

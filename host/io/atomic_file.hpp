@@ -8,7 +8,7 @@
 namespace lidar_refine {
 
 class AtomicFile {
-public:
+  public:
     /// Opens `<target>.tmp-<pid>` for binary writing; throws IoError if that fails.
     explicit AtomicFile(std::string target);
     /// Removes the temporary if commit() was not reached.
@@ -20,7 +20,7 @@ public:
     /// Flushes, checks every write succeeded, and renames the temporary onto the target.
     void commit();
 
-private:
+  private:
     std::string target_;
     std::string temporary_;
     std::ofstream stream_;

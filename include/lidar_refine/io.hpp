@@ -44,8 +44,8 @@ void write_xyz(const std::string& path, const PointCloud& cloud, const WriteOpti
 
 /// What `lidar-refine info` reports about a file beyond the points themselves.
 struct FileSummary {
-    std::string format;          ///< e.g. "LAS 1.4, point format 6, 38-byte records"
-    std::string crs_kind;        ///< "WKT", "GeoTIFF", or empty when the file carries no CRS
+    std::string format;    ///< e.g. "LAS 1.4, point format 6, 38-byte records"
+    std::string crs_kind;  ///< "WKT", "GeoTIFF", or empty when the file carries no CRS
 };
 
 /// Summary of the source file behind `cloud` (from its SourceFormat).

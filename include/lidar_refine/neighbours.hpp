@@ -40,7 +40,7 @@ struct NeighbourLists {
 /// A k-d tree over a copy of a point set. Points may be appended (for up-sampling, where new
 /// points must be found by the next query at once); appended points get the next indices.
 class PointIndex {
-public:
+  public:
     PointIndex(const std::vector<Eigen::Vector3d>& points, SearchSpace space);
     ~PointIndex();
     PointIndex(PointIndex&&) noexcept;
@@ -63,7 +63,7 @@ public:
     /// Appends a point; it is found by every later query. Returns its index.
     std::uint32_t add_point(const Eigen::Vector3d& point);
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -34,7 +34,7 @@ inline bool is_boundary(PointLabel label) {
 /// Format-specific description of the source file (LAS header and VLRs, PLY property layout),
 /// kept so that a writer of the same format can reproduce every attribute. Defined by host/io.
 class SourceFormat {
-public:
+  public:
     virtual ~SourceFormat() = default;
     /// Short human-readable description, e.g. "LAS 1.4, point format 6".
     virtual std::string description() const = 0;
@@ -56,11 +56,11 @@ struct SourceRecords {
 /// A point cloud in a local frame with optional normals, labels, roof blocks and attributes.
 struct PointCloud {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< local frame origin, metres
-    std::vector<Eigen::Vector3d> positions;             ///< local frame, metres
-    std::vector<Eigen::Vector3d> normals;               ///< unit length; empty when unknown
-    std::vector<PointLabel> labels;                     ///< empty until boundary detection
-    std::vector<std::int32_t> roof_blocks;              ///< roof-block ids; empty until computed
-    std::vector<std::uint8_t> classification;           ///< ASPRS class per point; empty if none
+    std::vector<Eigen::Vector3d> positions;            ///< local frame, metres
+    std::vector<Eigen::Vector3d> normals;              ///< unit length; empty when unknown
+    std::vector<PointLabel> labels;                    ///< empty until boundary detection
+    std::vector<std::int32_t> roof_blocks;             ///< roof-block ids; empty until computed
+    std::vector<std::uint8_t> classification;          ///< ASPRS class per point; empty if none
     /// Per point: the record in `records` whose attributes it carries (itself for an original
     /// point, the nearest original point for an inserted one). Empty when `records` is null.
     std::vector<std::uint32_t> source_index;
