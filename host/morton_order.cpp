@@ -51,6 +51,21 @@ std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3d>& posi
     std::sort(keys.begin(), keys.end());
     std::vector<std::uint32_t> order(n);
     for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>(keys[k]);
+    // Within a cell, order by position (then index, for exact duplicates), so the order does
+    // not depend on the input order. Cells hold a point or two, so these sorts are short.
+    auto by_position = [&](std::uint32_t a, std::uint32_t b) {
+        const Eigen::Vector3d &pa = positions[a], &pb = positions[b];
+        if (pa.x() != pb.x()) return pa.x() < pb.x();
+        if (pa.y() != pb.y()) return pa.y() < pb.y();
+        if (pa.z() != pb.z()) return pa.z() < pb.z();
+        return a < b;
+    };
+    for (std::size_t first = 0; first < n;) {
+        std::size_t last = first + 1;
+        while (last < n && (keys[last] >> 32) == (keys[first] >> 32)) ++last;
+        if (last - first > 1) std::sort(order.begin() + first, order.begin() + last, by_position);
+        first = last;
+    }
     return order;
 }
 

@@ -14,8 +14,9 @@
 namespace lidar_refine {
 
 /// A permutation of [0, n): order[k] is the input index of the k-th point along the Morton curve
-/// of the x-y bounding box (16 bits per axis, square cells). Points in the same cell keep input
-/// order, so the permutation is a pure function of the positions.
+/// of the x-y bounding box (16 bits per axis, square cells). Points in the same cell are ordered
+/// by (x, y, z), exact duplicates by input index, so the sorted positions do not depend on the
+/// input order.
 std::vector<std::uint32_t> morton_order(const std::vector<Eigen::Vector3d>& positions);
 
 /// The inverse permutation: inverse[order[k]] = k.

@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 
 #include "lidar_refine/refine.hpp"
+#include "morton_order.hpp"
+#include "shared_lists.hpp"
+#include "stage_functions.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -43,6 +47,76 @@ void label_degenerate(PointCloud& cloud) {
     cloud.labels.assign(cloud.size(), PointLabel::kBoundary);
 }
 
+// Sorts the cloud along the Morton curve for the stages (neighbour reads of consecutive points
+// then share cache lines: 1.5 - 2x faster lists and passes, docs/performance.md) and puts every
+// point back in input order when the step ends, also when a stage throws.
+class MortonScope {
+  public:
+    explicit MortonScope(PointCloud& cloud) : cloud_(cloud) {
+        // Up-sampled clouds (inserted points after the originals) are smoothed as they are.
+        if (cloud.original_count == cloud.size()) order_ = sort_along_morton_curve(cloud);
+    }
+    MortonScope(const MortonScope&) = delete;
+    MortonScope& operator=(const MortonScope&) = delete;
+    ~MortonScope() {
+        if (!order_.empty()) restore_input_order(cloud_, order_);
+    }
+    // Per-point values computed on the sorted cloud, back in input order.
+    void restore(std::vector<Eigen::Vector3d>& values) const {
+        if (!order_.empty()) restore_input_order(values, order_);
+    }
+
+  private:
+    PointCloud& cloud_;
+    std::vector<std::uint32_t> order_;
+};
+
+// The lists of the stages that read the input positions, from one shared search.
+struct InputPositionLists {
+    NeighbourLists normals;    // empty unless normals are estimated
+    NeighbourLists smoothing;  // N_r with the point, normal smoothing radius
+    NeighbourLists positions;  // position smoothing, when its radius differs
+    NeighbourLists roof;       // roof blocks, when boundary.radius differs from both
+    NeighbourLists boundary;   // boundary detection's candidates
+};
+
+InputPositionLists build_input_position_lists(const PointCloud& cloud, const RefineParams& p,
+                                              bool estimate_normals) {
+    SharedListRadii radii;
+    radii.radii = {p.boundary.radius, p.normal_smoothing.radius, p.position_smoothing.radius};
+    if (estimate_normals) radii.radii.push_back(p.normals.radius);
+    radii.boundary_radius = p.boundary.radius;
+    radii.boundary_max_radius = p.boundary.max_radius;
+    radii.boundary_minimum = boundary_candidate_minimum(p.boundary);
+    SharedNeighbourLists shared(cloud.positions, radii);
+    InputPositionLists lists;
+    if (estimate_normals) {
+        lists.normals =
+            shared.radius_or_knn_lists(p.normals.radius, static_cast<std::size_t>(p.normals.k));
+    }
+    lists.smoothing = shared.radius_lists_with_self(p.normal_smoothing.radius);
+    if (p.position_smoothing.radius != p.normal_smoothing.radius) {
+        lists.positions = shared.radius_lists_with_self(p.position_smoothing.radius);
+    }
+    if (p.boundary.radius != p.normal_smoothing.radius &&
+        p.boundary.radius != p.position_smoothing.radius) {
+        lists.roof = shared.radius_lists_with_self(p.boundary.radius);
+    }
+    lists.boundary = shared.release_boundary_candidates();
+    return lists;
+}
+
+const NeighbourLists& position_lists(const InputPositionLists& lists, const RefineParams& p) {
+    return p.position_smoothing.radius == p.normal_smoothing.radius ? lists.smoothing
+                                                                    : lists.positions;
+}
+
+const NeighbourLists& roof_lists(const InputPositionLists& lists, const RefineParams& p) {
+    if (p.boundary.radius == p.normal_smoothing.radius) return lists.smoothing;
+    if (p.boundary.radius == p.position_smoothing.radius) return position_lists(lists, p);
+    return lists.roof;
+}
+
 }  // namespace
 
 SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params, Backend& backend,
@@ -74,29 +148,50 @@ SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params
     }
     const RefineParams p = params.resolve(spacing.spacing);
 
-    if (!cloud.has_normals()) {
+    std::optional<MortonScope> morton;
+    stages.run("morton_sort", 1, [&] {
+        morton.emplace(cloud);
+        return std::size_t{0};
+    });
+    // Normal estimation, roof blocks, boundary detection and normal smoothing move no point, so
+    // they and position smoothing read the same positions: one search serves all of them.
+    const bool estimate = !cloud.has_normals();
+    InputPositionLists lists;
+    stages.run("neighbour_lists", 1, [&] {
+        lists = build_input_position_lists(cloud, p, estimate);
+        return std::size_t{0};
+    });
+    if (estimate) {
         report.normals_estimated = true;
         stages.run("normal_estimation", 1, [&] {
-            estimate_normals(cloud, p.normals, backend);
+            estimate_normals_with_lists(cloud, p.normals, backend, lists.normals);
+            lists.normals = NeighbourLists{};
             return cloud.size();
         });
     }
     stages.run("roof_blocks", 1, [&] {
-        report.roof_blocks = compute_roof_blocks(cloud, p.boundary);
+        report.roof_blocks =
+            compute_roof_blocks_with_lists(cloud, p.boundary, roof_lists(lists, p));
+        lists.roof = NeighbourLists{};
         return report.roof_blocks;
     });
     stages.run("boundary_detection", 1, [&] {
-        const BoundaryDetection detection = detect_boundary(cloud, p.boundary, backend);
+        const BoundaryDetection detection =
+            detect_boundary_with_lists(cloud, p.boundary, backend, lists.boundary);
+        lists.boundary = NeighbourLists{};
         report.boundary_points = 0;
         for (const std::uint8_t flag : detection.flags) report.boundary_points += flag != 0;
         return report.boundary_points;
     });
     stages.run("normal_smoothing", p.normal_smoothing.iterations, [&] {
-        smooth_normals(cloud, p.normal_smoothing, backend);
+        smooth_normals_with_lists(cloud, p.normal_smoothing, backend, lists.smoothing);
         return cloud.size();
     });
-    stages.run("position_smoothing", p.position_smoothing.iterations,
-               [&] { return smooth_positions(cloud, p.position_smoothing, backend); });
+    stages.run("position_smoothing", p.position_smoothing.iterations, [&] {
+        return smooth_positions_with_lists(cloud, p.position_smoothing, backend,
+                                           position_lists(lists, p));
+    });
+    lists = InputPositionLists{};
     stages.run("boundary_direction_estimation", 1, [&] {
         directions = estimate_boundary_directions(cloud, p.boundary_direction, backend);
         return report.boundary_points;
@@ -111,6 +206,11 @@ SmoothingReport smooth_point_cloud(PointCloud& cloud, const RefineParams& params
         report.boundary_moved = counts.boundary_moved;
         report.interior_followed = counts.interior_followed;
         return counts.boundary_moved + counts.interior_followed;
+    });
+    stages.run("morton_restore", 1, [&] {
+        morton->restore(directions);
+        morton.reset();
+        return std::size_t{0};
     });
     if (boundary_directions) *boundary_directions = std::move(directions);
     return report;

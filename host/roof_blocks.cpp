@@ -59,9 +59,8 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
                                            const NeighbourLists& lists) {
     const std::size_t n = cloud.size();
     if (lists.point_count() != n) {
-        throw InputError("roof_blocks: neighbour lists for " +
-                         std::to_string(lists.point_count()) + " points, the cloud has " +
-                         std::to_string(n));
+        throw InputError("roof_blocks: neighbour lists for " + std::to_string(lists.point_count()) +
+                         " points, the cloud has " + std::to_string(n));
     }
     DisjointSets sets(n);
     for (std::size_t i = 0; i < n; ++i) {

@@ -19,9 +19,8 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
     const double outer = std::max(keep, minimum > 0 ? radii.boundary_max_radius : keep);
     const double keep_sq = keep * keep;
     const double boundary_sq = radii.boundary_radius * radii.boundary_radius;
-    const double boundary_outer = std::max(radii.boundary_radius,
-                                           minimum > 0 ? radii.boundary_max_radius
-                                                       : radii.boundary_radius);
+    const double boundary_outer = std::max(
+        radii.boundary_radius, minimum > 0 ? radii.boundary_max_radius : radii.boundary_radius);
     const double boundary_outer_sq = boundary_outer * boundary_outer;
     std::vector<double> radii_sq;
     for (const double r : radii.radii) radii_sq.push_back(r * r);

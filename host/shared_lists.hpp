@@ -16,10 +16,10 @@ namespace lidar_refine {
 
 /// What the shared rows must cover.
 struct SharedListRadii {
-    std::vector<double> radii;             ///< radii of the N_r lists to be derived (3D)
-    double boundary_radius = 0.0;          ///< boundary detection: all within this radius
-    double boundary_max_radius = 0.0;      ///< or the `boundary_minimum` nearest within this one
-    std::size_t boundary_minimum = 0;      ///< 0: no minimum
+    std::vector<double> radii;         ///< radii of the N_r lists to be derived (3D)
+    double boundary_radius = 0.0;      ///< boundary detection: all within this radius
+    double boundary_max_radius = 0.0;  ///< or the `boundary_minimum` nearest within this one
+    std::size_t boundary_minimum = 0;  ///< 0: no minimum
 };
 
 class SharedNeighbourLists {
@@ -36,7 +36,7 @@ class SharedNeighbourLists {
 
     /// radius_lists_with_minimum of stage_lists.hpp with the boundary radii given at build. Hands
     /// the rows over (moved, not copied, when they are exactly the candidates): call it last;
-    /// the other lists are empty afterwards.
+    /// the object holds no neighbours afterwards, so derive the other lists first.
     NeighbourLists release_boundary_candidates();
 
   private:
@@ -45,10 +45,10 @@ class SharedNeighbourLists {
     const std::vector<Eigen::Vector3d>& positions_;
     PointIndex index_;
     SharedListRadii radii_;
-    NeighbourLists rows_;                               // excluding the point itself
-    std::vector<std::int32_t> self_slot_;               // where the point itself sorts in its row
-    std::vector<std::vector<std::int32_t>> within_;     // per radius: row prefix within it
-    std::vector<std::int32_t> boundary_length_;         // row prefix of boundary candidates
+    NeighbourLists rows_;                            // excluding the point itself
+    std::vector<std::int32_t> self_slot_;            // where the point itself sorts in its row
+    std::vector<std::vector<std::int32_t>> within_;  // per radius: row prefix within it
+    std::vector<std::int32_t> boundary_length_;      // row prefix of boundary candidates
 };
 
 }  // namespace lidar_refine
