@@ -89,17 +89,7 @@ NeighbourLists SharedNeighbourLists::radius_or_knn_lists(double radius, std::siz
             return;
         }
         // The row is too short (a sparse point): query as radius_or_knn_lists does.
-        thread_local std::vector<Neighbour> in_radius, nearest;
-        index_.radius_search(positions_[i], radius, in_radius);
-        index_.knn_search(positions_[i], k + 1, nearest);
-        const auto& longer = in_radius.size() >= nearest.size() ? in_radius : nearest;
-        std::size_t kept = 0;
-        for (const Neighbour& nb : longer) {
-            if (nb.index == i) continue;
-            if (&longer == &nearest && kept == k) break;
-            row.push_back(static_cast<std::int32_t>(nb.index));
-            ++kept;
-        }
+        append_radius_or_knn_row(index_, positions_[i], i, radius, k, row);
     });
 }
 

@@ -67,22 +67,27 @@ NeighbourLists build_rows(std::size_t count,
     return lists;
 }
 
+void append_radius_or_knn_row(const PointIndex& index, const Eigen::Vector3d& point, std::size_t i,
+                              double radius, std::size_t k, std::vector<std::int32_t>& row) {
+    thread_local std::vector<Neighbour> within, nearest;
+    index.radius_search(point, radius, within);
+    index.knn_search(point, k + 1, nearest);
+    const auto& longer = within.size() >= nearest.size() ? within : nearest;
+    std::size_t kept = 0;
+    for (const Neighbour& nb : longer) {
+        if (nb.index == i) continue;
+        // The knn list asked for one extra to make room for the point itself.
+        if (&longer == &nearest && kept == k) break;
+        row.push_back(static_cast<std::int32_t>(nb.index));
+        ++kept;
+    }
+}
+
 NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions, double radius,
                                    std::size_t k) {
     const PointIndex index(positions, SearchSpace::k3d);
     return build_rows(positions.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
-        thread_local std::vector<Neighbour> within, nearest;
-        index.radius_search(positions[i], radius, within);
-        index.knn_search(positions[i], k + 1, nearest);
-        const auto& longer = within.size() >= nearest.size() ? within : nearest;
-        std::size_t kept = 0;
-        for (const Neighbour& nb : longer) {
-            if (nb.index == i) continue;
-            // The knn list asked for one extra to make room for the point itself.
-            if (&longer == &nearest && kept == k) break;
-            row.push_back(static_cast<std::int32_t>(nb.index));
-            ++kept;
-        }
+        append_radius_or_knn_row(index, positions[i], i, radius, k, row);
     });
 }
 

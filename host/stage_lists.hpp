@@ -16,6 +16,12 @@ namespace lidar_refine {
 NeighbourLists build_rows(std::size_t count,
                           const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row);
 
+/// Appends to `row` point i's neighbours (excluding i) from `index`: the longer of "the k
+/// nearest" and "all within radius" of `point`; both are sorted by distance, so the longer
+/// contains the shorter.
+void append_radius_or_knn_row(const PointIndex& index, const Eigen::Vector3d& point, std::size_t i,
+                              double radius, std::size_t k, std::vector<std::int32_t>& row);
+
 /// Per point, the longer of "the k nearest" and "all within radius" (3D, excluding the point):
 /// both are sorted by distance, so the longer contains the shorter.
 NeighbourLists radius_or_knn_lists(const std::vector<Eigen::Vector3d>& positions, double radius,
