@@ -50,6 +50,13 @@ std::vector<std::string> parse_arguments(const std::vector<std::string>& args,
     return positional;
 }
 
+bool has_help_flag(const std::vector<std::string>& args) {
+    for (const auto& arg : args) {
+        if (arg == "--help" || arg == "-h") return true;
+    }
+    return false;
+}
+
 std::string format_option_help(const std::vector<OptionSpec>& table) {
     std::ostringstream out;
     for (const auto& spec : table) {

@@ -30,6 +30,9 @@ std::vector<std::string> parse_arguments(const std::vector<std::string>& args,
                                          const std::vector<OptionSpec>& table,
                                          const std::string& command);
 
+/// Whether `args` asks for help (`--help` or `-h` anywhere).
+bool has_help_flag(const std::vector<std::string>& args);
+
 /// Formats `table` for --help.
 std::string format_option_help(const std::vector<OptionSpec>& table);
 

@@ -18,12 +18,10 @@ int run_convert(const std::vector<std::string>& args) {
          store_true(ascii)},
         {"--quiet", {}, "print nothing on success", store_true(quiet)},
     };
-    for (const auto& a : args) {
-        if (a == "--help" || a == "-h") {
-            std::printf("usage: lidar-refine convert INPUT OUTPUT [options]\n\noptions:\n%s",
-                        format_option_help(table).c_str());
-            return 0;
-        }
+    if (has_help_flag(args)) {
+        std::printf("usage: lidar-refine convert INPUT OUTPUT [options]\n\noptions:\n%s",
+                    format_option_help(table).c_str());
+        return 0;
     }
     const auto positional = parse_arguments(args, table, "convert");
     if (positional.size() != 2) {

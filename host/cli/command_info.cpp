@@ -49,14 +49,12 @@ void print_spacing(const char* label, const PointCloud& cloud) {
 }  // namespace
 
 int run_info(const std::vector<std::string>& args) {
-    for (const auto& a : args) {
-        if (a == "--help" || a == "-h") {
-            std::printf(
-                "usage: lidar-refine info INPUT\n\nPrints format and version, point "
-                "format, point count, bounds, estimated spacing and density, classes "
-                "present with counts, and whether a CRS is present.\n");
-            return 0;
-        }
+    if (has_help_flag(args)) {
+        std::printf(
+            "usage: lidar-refine info INPUT\n\nPrints format and version, point format, point "
+            "count, bounds, estimated spacing and density, classes present with counts, and "
+            "whether a CRS is present.\n");
+        return 0;
     }
     const auto positional = parse_arguments(args, {}, "info");
     if (positional.size() != 1) {

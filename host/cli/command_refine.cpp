@@ -62,20 +62,13 @@ ProgressSink make_progress(bool quiet) {
     };
 }
 
-bool wants_help(const std::vector<std::string>& args) {
-    for (const auto& a : args) {
-        if (a == "--help" || a == "-h" || a == "--help-markdown") return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 int run_refine(const std::vector<std::string>& args) {
     RefineCommandOptions options;
     const auto table = refine_option_table(options);
-    if (wants_help(args)) {
-        const bool markdown = std::find(args.begin(), args.end(), "--help-markdown") != args.end();
+    const bool markdown = std::find(args.begin(), args.end(), "--help-markdown") != args.end();
+    if (markdown || has_help_flag(args)) {
         if (markdown) {
             std::printf("%s", format_option_markdown(table).c_str());
         } else {

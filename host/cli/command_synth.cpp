@@ -77,13 +77,6 @@ std::string scene_list() {
     return text;
 }
 
-bool wants_help(const std::vector<std::string>& args) {
-    for (const auto& a : args) {
-        if (a == "--help" || a == "-h") return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 int run_synth(const std::vector<std::string>& args) {
@@ -92,7 +85,7 @@ int run_synth(const std::vector<std::string>& args) {
     bool quiet = false;
     auto table = scene_options(options);
     table.push_back({"--quiet", {}, "print nothing on success", store_true(quiet)});
-    if (wants_help(args)) {
+    if (has_help_flag(args)) {
         std::printf("usage: lidar-refine synth SCENE OUTPUT [options]\n\nscenes:\n%s\noptions:\n%s",
                     scene_list().c_str(), format_option_help(table).c_str());
         return 0;
@@ -120,7 +113,7 @@ int run_eval(const std::vector<std::string>& args) {
                      {"METRES"},
                      "coverage threshold, metres (default: the scene's nominal spacing)",
                      store_double(spacing, "--spacing")});
-    if (wants_help(args)) {
+    if (has_help_flag(args)) {
         std::printf(
             "usage: lidar-refine eval SCENE CLOUD [options]\n\nPrints JSON metrics of CLOUD "
             "against the analytic truth of SCENE, regenerated from the same options as synth.\n\n"
