@@ -1,11 +1,11 @@
-// The OpenCL engine against the serial reference (SPEC section 4): each smoothing pass on its
-// own, the neighbour lists on their own, the kernel build on its own, and the whole smoothing
+// The OpenCL engine against the serial reference (algorithm.md section 4): each smoothing pass on
+// its own, the neighbour lists on their own, the kernel build on its own, and the whole smoothing
 // step, on the `tile` scene (synth.hpp, scan-line sampling, 5 cm noise) at 100k and 1M points.
 // Setup and the first kernel build stay outside the timed loops; every OpenCL pass ends with its
 // blocking read, so the queue is finished inside the loop. Counter `points/s` is per pass over
 // all points, in wall-clock time. The passes and the lists run on the tile sorted along the
 // Morton curve (host/morton_order.hpp); the whole step runs both in generation order (what
-// smooth_point_cloud does by itself) and with the Morton sort and its undoing inside the timing.
+// the smoothing step does by itself) and with the Morton sort and its undoing inside the timing.
 //
 //   build/bench/bench_opencl --benchmark_counters_tabular=true
 //
@@ -18,14 +18,15 @@
 #include <memory>
 #include <string>
 
+#include "core/morton_order.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/synth.hpp"
-#include "morton_order.hpp"
-#include "opencl/device_context.hpp"
-#include "opencl/device_selection.hpp"
-#include "stage_lists.hpp"
+#include "neighbours/stage_lists.hpp"
+#include "opencl/runtime/device_context.hpp"
+#include "opencl/runtime/device_selection.hpp"
+#include "pipeline/compute_backend.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -117,35 +118,39 @@ void run_pass(Pass pass, Backend& b, const Prepared& p, benchmark::State& state)
     const BoundaryLists& bl = p.boundary_neighbourhoods;
     switch (pass) {
         case Pass::kNormals:
-            b.estimate_normals(c.positions, p.normal_lists, out);
+            passes_of(b).estimate_normals(c.positions, p.normal_lists, out);
             if (std::abs(out[0].norm() - 1.0) > 1e-3) state.SkipWithError("normal not unit");
             break;
         case Pass::kBoundary:
-            b.detect_boundary(c.positions, c.normals, p.boundary_lists, r.boundary, detection);
+            passes_of(b).detect_boundary(c.positions, c.normals, p.boundary_lists, r.boundary,
+                                         detection);
             if (detection.flags.size() != c.size()) state.SkipWithError("missing flags");
             break;
         case Pass::kNormalSmoothing:
-            b.smooth_normals(c.positions, c.normals, p.smoothing_lists, r.normal_smoothing, out);
+            passes_of(b).smooth_normals(c.positions, c.normals, p.smoothing_lists,
+                                        r.normal_smoothing, out);
             if (std::abs(out[0].norm() - 1.0) > 1e-3) state.SkipWithError("normal not unit");
             break;
         case Pass::kPositionSmoothing:
-            b.smooth_positions(c.positions, c.normals, p.smoothing_lists, r.position_smoothing,
-                               out);
+            passes_of(b).smooth_positions(c.positions, c.normals, p.smoothing_lists,
+                                          r.position_smoothing, out);
             break;
         case Pass::kBoundaryDirections:
-            b.estimate_boundary_directions(c.positions, bl.block_knn, out);
+            passes_of(b).estimate_boundary_directions(c.positions, bl.block_knn, out);
             break;
         case Pass::kBoundaryDirectionSmoothing:
-            b.smooth_boundary_directions(c.positions, p.directions, bl.xy_radius,
-                                         bl.block_xy_radius, r.boundary_direction_smoothing, out);
+            passes_of(b).smooth_boundary_directions(c.positions, p.directions, bl.xy_radius,
+                                                    bl.block_xy_radius,
+                                                    r.boundary_direction_smoothing, out);
             break;
         case Pass::kBoundaryPositions:
-            b.smooth_boundary_positions(c.positions, c.normals, p.directions, bl.xy_radius,
-                                        bl.block_xy_radius, r.boundary_position_smoothing, out);
+            passes_of(b).smooth_boundary_positions(c.positions, c.normals, p.directions,
+                                                   bl.xy_radius, bl.block_xy_radius,
+                                                   r.boundary_position_smoothing, out);
             break;
         case Pass::kInteriorFollow: {
             std::vector<Eigen::Vector3d> after = c.positions;
-            b.follow_interior(c.positions, after, p.follow_lists, out, followed);
+            passes_of(b).follow_interior(c.positions, after, p.follow_lists, out, followed);
             break;
         }
     }
@@ -186,14 +191,16 @@ void BM_NeighbourLists(benchmark::State& state) {
     count_points(state, p.cloud.size());
 }
 
-// The whole smoothing step (smooth_point_cloud: spacing, lists, every stage) from the raw tile,
-// optionally sorted along the Morton curve first and restored to input order after.
+// The whole smoothing step (refine_point_cloud with the smoothing step alone: spacing, lists, every
+// stage) from the raw tile, optionally sorted along the Morton curve first and restored to input
+// order after.
 void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
     const Prepared& p = prepared(static_cast<std::size_t>(state.range(0)));
     Backend& b = backend(opencl);
     {
         PointCloud warm = prepared(100000).raw;
-        smooth_point_cloud(warm, RefineParams{}, b);  // kernels built before timing
+        refine_point_cloud(warm, RefineParams{}, b, RefineSteps::smoothing_only())
+            .smoothing;  // kernels built before timing
     }
     std::size_t boundary_points = 0;
     for (auto _ : state) {
@@ -202,7 +209,9 @@ void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
         state.ResumeTiming();
         std::vector<std::uint32_t> order;
         if (morton) order = sort_along_morton_curve(cloud);
-        boundary_points = smooth_point_cloud(cloud, RefineParams{}, b).boundary_points;
+        boundary_points =
+            refine_point_cloud(cloud, RefineParams{}, b, RefineSteps::smoothing_only())
+                .smoothing.boundary_points;
         if (morton) restore_input_order(cloud, order);
     }
     if (boundary_points == 0) state.SkipWithError("no boundary points");
@@ -220,9 +229,9 @@ void BM_KernelBuild(benchmark::State& state, bool cold) {
         opencl::DeviceContext context(entry);
         const std::string options = cold ? "-DLR_BENCH_NONCE=" + std::to_string(++nonce) : "";
         for (const char* kernel :
-             {"normals", "best_plane", "boundary", "normal_smoothing", "position_smoothing",
-              "boundary_direction", "boundary_direction_smoothing", "boundary_smoothing",
-              "interior_follow"}) {
+             {"normal_estimation", "best_plane", "boundary_detection", "normal_smoothing",
+              "position_smoothing", "boundary_direction_estimation", "boundary_direction_smoothing",
+              "boundary_position_smoothing", "interior_follow"}) {
             benchmark::DoNotOptimize(context.program(kernel, options));
         }
     }
@@ -239,13 +248,13 @@ void register_all() {
     }
     benchmark::AddCustomContext("opencl_device", device);
     const std::pair<const char*, Pass> passes[] = {
-        {"normals", Pass::kNormals},
-        {"boundary", Pass::kBoundary},
+        {"normal_estimation", Pass::kNormals},
+        {"boundary_detection", Pass::kBoundary},
         {"normal_smoothing", Pass::kNormalSmoothing},
         {"position_smoothing", Pass::kPositionSmoothing},
-        {"boundary_direction", Pass::kBoundaryDirections},
+        {"boundary_direction_estimation", Pass::kBoundaryDirections},
         {"boundary_direction_smoothing", Pass::kBoundaryDirectionSmoothing},
-        {"boundary_smoothing", Pass::kBoundaryPositions},
+        {"boundary_position_smoothing", Pass::kBoundaryPositions},
         {"interior_follow", Pass::kInteriorFollow},
     };
     for (const auto& [name, pass] : passes) {

@@ -10,9 +10,9 @@
 #include <map>
 #include <memory>
 
-#include "lidar_refine/parallel.hpp"
+#include "core/parallel.hpp"
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/synth.hpp"
+#include "synth/synth.hpp"
 
 namespace lr = lidar_refine;
 
@@ -139,7 +139,8 @@ void BM_SmoothPointCloud(benchmark::State& state) {
     run_stage(state, [](lr::PointCloud& c, auto&, const lr::RefineParams&, lr::Backend& b) {
         c.normals.clear();
         c.labels.clear();
-        lr::smooth_point_cloud(c, lr::RefineParams{}, b);
+        lr::refine_point_cloud(c, lr::RefineParams{}, b, lr::RefineSteps::smoothing_only())
+            .smoothing;
     });
 }
 

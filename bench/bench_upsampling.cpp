@@ -1,6 +1,6 @@
-// Google Benchmark of each up-sampling step (SPEC section 3, serial reference) on the `tile`
-// scene (ground and buildings, scan lines, noise 0.05 m) at 100k points. The smoothing step runs
-// once outside the timed loops; each iteration up-samples a fresh copy of its result (the copy
+// Google Benchmark of each up-sampling step (algorithm.md section 3, serial reference) on the
+// `tile` scene (ground and buildings, scan lines, noise 0.05 m) at 100k points. The smoothing step
+// runs once outside the timed loops; each iteration up-samples a fresh copy of its result (the copy
 // is not timed), as refine_point_cloud does: interior, then boundary, then enhancing on the
 // up-sampled cloud. Counters: input points/s and points inserted.
 //
@@ -11,8 +11,7 @@
 #include <memory>
 
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/synth.hpp"
-#include "lidar_refine/upsample.hpp"
+#include "synth/synth.hpp"
 
 namespace lr = lidar_refine;
 
@@ -40,13 +39,17 @@ const Prepared& prepared() {
         options.seed = 1;
         slot->smoothed = lr::make_scene("tile", options).cloud;
         auto backend = lr::make_reference_backend();
-        const lr::SmoothingReport report = lr::smooth_point_cloud(
-            slot->smoothed, lr::RefineParams{}, *backend, {}, &slot->directions);
+        const lr::SmoothingReport report =
+            lr::refine_point_cloud(slot->smoothed, lr::RefineParams{}, *backend,
+                                   lr::RefineSteps::smoothing_only(), {}, &slot->directions)
+                .smoothing;
         slot->params = lr::RefineParams{}.resolve(report.spacing);
         slot->upsampled = slot->smoothed;
         slot->upsampled_directions = slot->directions;
-        lr::upsample_interior(slot->upsampled, slot->params.upsampling);
-        lr::upsample_boundary(slot->upsampled, slot->upsampled_directions, slot->params.upsampling);
+        lr::upsample_interior(slot->upsampled, slot->params.upsampling,
+                              *lr::make_reference_backend());
+        lr::upsample_boundary(slot->upsampled, slot->upsampled_directions, slot->params.upsampling,
+                              *lr::make_reference_backend());
     }
     return *slot;
 }
@@ -76,22 +79,24 @@ void run_step(benchmark::State& state, const lr::PointCloud& cloud,
 void BM_InteriorUpsampling(benchmark::State& state) {
     const Prepared& p = prepared();
     run_step(state, p.smoothed, p.directions, [&](lr::PointCloud& c, auto&) {
-        return lr::upsample_interior(c, p.params.upsampling).inserted;
+        return lr::upsample_interior(c, p.params.upsampling, *lr::make_reference_backend())
+            .inserted;
     });
 }
 
 void BM_BoundaryUpsampling(benchmark::State& state) {
     const Prepared& p = prepared();
     run_step(state, p.smoothed, p.directions, [&](lr::PointCloud& c, auto& d) {
-        return lr::upsample_boundary(c, d, p.params.upsampling).inserted;
+        return lr::upsample_boundary(c, d, p.params.upsampling, *lr::make_reference_backend())
+            .inserted;
     });
 }
 
 void BM_FeatureEnhancing(benchmark::State& state) {
     const Prepared& p = prepared();
     run_step(state, p.upsampled, p.upsampled_directions, [&](lr::PointCloud& c, auto& d) {
-        const lr::EnhanceReport r =
-            lr::enhance_features(c, d, p.params.upsampling, p.params.enhance);
+        const lr::EnhanceReport r = lr::enhance_features(
+            c, d, p.params.upsampling, p.params.enhance, *lr::make_reference_backend());
         return r.interior.inserted + r.boundary.inserted;
     });
 }

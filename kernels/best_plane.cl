@@ -1,5 +1,6 @@
-/* best_plane: the second pass of the normal estimation (SPEC D3): each point takes the normal
- * of the PCA plane (normals.cl) that fits it best among its own and its neighbours'.
+/* best_plane: the second pass of the normal estimation (algorithm.md D3): each point takes the
+ * normal of the PCA plane (normal_estimation.cl) that fits it best among its own and its
+ * neighbours'.
  *
  * The score of the plane of q for point i is residual_q + <p_i - c_q, n_q>^2 (the plane's mean
  * squared residual plus i's squared distance to it); i's own plane comes first, then CSR row i
@@ -10,8 +11,8 @@
  * Buffers (stride >= count, see common.clh):
  *   positions float[6 * stride] hi/lo positions, metres
  *   offsets int[count + 1], indices int[offsets[count]]: CSR rows (row i excludes i)
- *   plane_normals, plane_centroids float[3 * stride], residuals float[count]: from normals.cl
- *   normals float[3 * stride] output unit normals
+ *   plane_normals, plane_centroids float[3 * stride], residuals float[count]: from
+ * normal_estimation.cl normals float[3 * stride] output unit normals
  */
 #include "common.clh"
 

@@ -1,4 +1,4 @@
-/* boundary_direction_smoothing: one Jacobi pass of boundary direction smoothing (SPEC 2.4).
+/* boundary_direction_smoothing: one Jacobi pass of boundary direction smoothing (algorithm.md 2.4).
  *
  * x-y part over the xy rows (N^B_r(b), any block, including b): predictions xy(d_i), flipped to
  * agree with xy(d_b); w_i = f(x-y distance) g(1 - |<t_b, t_i>|) with t the normalised x-y

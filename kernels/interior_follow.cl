@@ -1,4 +1,4 @@
-/* interior_follow: the interior follow-up (SPEC 2.6, D8, gather form).
+/* interior_follow: the interior follow-up (algorithm.md 2.6, D8, gather form).
  *
  * Interior point q scans CSR row q (the boundary points near q, sorted by distance) and takes
  * the first b with |q - b| < |v_b| and <v_b, q - b> > 0, where v_b is b's move in the boundary

@@ -1,4 +1,4 @@
-/* normal_smoothing: one Jacobi pass of bilateral normal smoothing (SPEC 2.1, paper Eq. 4).
+/* normal_smoothing: one Jacobi pass of bilateral normal smoothing (algorithm.md 2.1, paper Eq. 4).
  *
  * n'_p = normalise(sum_i w_i n_i) over CSR row p (N_r(p), which includes p), with n_i flipped
  * when <n_p, n_i> < 0 and w_i = f(|p_i - p|) g(1 - |<n_p, n_i>|). A sum that vanishes keeps n_p.

@@ -1,4 +1,4 @@
-/* position_smoothing: one Jacobi pass of bilateral position smoothing (SPEC 2.2).
+/* position_smoothing: one Jacobi pass of bilateral position smoothing (algorithm.md 2.2).
  *
  * The prediction from p_i is the projection of p onto the plane through p_i with normal n_i,
  * X_i = p + <p_i - p, n_i> n_i; p moves along n_p only, by

@@ -1,11 +1,11 @@
 # Developer tools built with the library: tables of docs/results.md.
 add_executable(results_tables "${CMAKE_CURRENT_SOURCE_DIR}/results_tables.cpp")
-target_link_libraries(results_tables PRIVATE lidar_refine::lidar_refine)
+target_link_libraries(results_tables PRIVATE lidar_refine::lidar_refine lidar_refine::synth)
 lidar_refine_set_warnings(results_tables)
 
 # Table 3 and Table 2's refined columns of docs/results.md (up-sampling and enhancing).
 add_executable(upsampling_tables "${CMAKE_CURRENT_SOURCE_DIR}/upsampling_tables.cpp")
-target_link_libraries(upsampling_tables PRIVATE lidar_refine::lidar_refine)
+target_link_libraries(upsampling_tables PRIVATE lidar_refine::lidar_refine lidar_refine::synth)
 target_compile_definitions(upsampling_tables PRIVATE
                            LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
 lidar_refine_set_warnings(upsampling_tables)

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "lidar_refine/neighbours.hpp"
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/synth.hpp"
+#include "neighbours/neighbours.hpp"
+#include "synth/synth.hpp"
 
 namespace lr = lidar_refine;
 
@@ -47,7 +47,9 @@ Run run(const Case& c, const lr::RefineParams& params, int seed) {
     const lr::SyntheticScene scene = make(c, seed);
     lr::PointCloud cloud = scene.cloud;
     auto backend = lr::make_reference_backend();
-    const lr::SmoothingReport report = lr::smooth_point_cloud(cloud, params, *backend);
+    const lr::SmoothingReport report =
+        lr::refine_point_cloud(cloud, params, *backend, lr::RefineSteps::smoothing_only())
+            .smoothing;
     lr::PointCloud before = scene.cloud;
     before.labels = cloud.labels;
     Run r;
@@ -203,7 +205,9 @@ void interior_sweep() {
         }
         lr::PointCloud cloud = make(cases.back().second, 1).cloud;
         auto backend = lr::make_reference_backend();
-        const lr::SmoothingReport report = lr::smooth_point_cloud(cloud, params, *backend);
+        const lr::SmoothingReport report =
+            lr::refine_point_cloud(cloud, params, *backend, lr::RefineSteps::smoothing_only())
+                .smoothing;
         double seconds = 0.0;
         for (const auto& stage : report.stages) {
             if (stage.name == "normal_smoothing" || stage.name == "position_smoothing") {
@@ -235,8 +239,8 @@ void boundary_sweep() {
     }
 }
 
-// SPEC section 1, measured weakness: deep-interior labelling and outline coverage on the Fig. 3
-// building in scan lines with noise 0.25 s, for each minimum neighbourhood size.
+// algorithm.md section 1, measured weakness: deep-interior labelling and outline coverage on the
+// Fig. 3 building in scan lines with noise 0.25 s, for each minimum neighbourhood size.
 void boundary_rules() {
     std::printf("\n### Boundary rule on scan lines (Fig. 3, noise 0.25 s)\n\n");
     std::printf(

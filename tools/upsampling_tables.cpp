@@ -14,8 +14,7 @@
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/synth.hpp"
-#include "lidar_refine/upsample.hpp"
+#include "synth/synth.hpp"
 
 namespace lr = lidar_refine;
 

@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "cli/arguments.hpp"
+#include "cli/class_selection.hpp"
 #include "cli/commands.hpp"
-#include "lidar_refine/classes.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"

@@ -8,16 +8,14 @@
 #include <sstream>
 
 #include "cli/arguments.hpp"
+#include "cli/class_selection.hpp"
 #include "cli/commands.hpp"
 #include "cli/refine_options.hpp"
 #include "cli/refine_report.hpp"
-#include "io/atomic_file.hpp"
 #include "lidar_refine/backend.hpp"
-#include "lidar_refine/classes.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"
-#include "lidar_refine/upsample.hpp"
 
 namespace lidar_refine::cli {
 namespace {
@@ -88,7 +86,7 @@ int run_refine(const std::vector<std::string>& args) {
     const auto classes =
         classes_given ? parse_class_list(options.classes) : std::vector<std::uint8_t>{};
     // Fail on an unwritable output before spending minutes on the input.
-    { AtomicFile probe(positional[1]); }
+    check_output_writable(positional[1]);
 
     const auto start = std::chrono::steady_clock::now();
     const PointCloud input = read_point_cloud(positional[0]);

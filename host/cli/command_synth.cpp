@@ -5,7 +5,7 @@
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "lidar_refine/io.hpp"
-#include "lidar_refine/synth.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine::cli {
 namespace {

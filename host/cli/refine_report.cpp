@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "cli/json_writer.hpp"
-#include "io/atomic_file.hpp"
+#include "lidar_refine/io.hpp"
 
 namespace lidar_refine::cli {
 namespace {
@@ -115,9 +115,7 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
     json.begin_object().field("name", "write").field("seconds", run.write_seconds).end_object();
     json.end_array();
     json.end_object();
-    AtomicFile file(path);
-    file.stream() << json.text() << "\n";
-    file.commit();
+    write_file_atomically(path, json.text() + "\n");
 }
 
 void print_refine_summary(const RefineRun& run) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "lidar_refine/params.hpp"
-#include "lidar_refine/upsample.hpp"
+#include "lidar_refine/refine.hpp"
 
 namespace lidar_refine::cli {
 

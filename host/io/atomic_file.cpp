@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "lidar_refine/error.hpp"
+#include "lidar_refine/io.hpp"
 
 namespace lidar_refine {
 
@@ -39,5 +40,13 @@ void AtomicFile::commit() {
     }
     committed_ = true;
 }
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+    AtomicFile file(path);
+    file.stream() << contents;
+    file.commit();
+}
+
+void check_output_writable(const std::string& path) { AtomicFile probe(path); }
 
 }  // namespace lidar_refine

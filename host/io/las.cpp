@@ -161,7 +161,8 @@ void read_labels(const LasSourceFormat& source, const SourceRecords& records,
     std::vector<PointLabel> labels(records.count());
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const double v = decode_field(*field, records.record(i));
-        if (!(v >= LR_LABEL_INTERIOR && v <= LR_LABEL_INSERTED_FEATURE && v == std::floor(v))) {
+        if (!(v >= static_cast<int>(PointLabel::kInterior) &&
+              v <= static_cast<int>(PointLabel::kInsertedFeature) && v == std::floor(v))) {
             log_warning(where(path) + "field 'label' of point " + std::to_string(i) + " is " +
                         format_number(v) + ", not a lidar-refine label; labels are ignored");
             return;

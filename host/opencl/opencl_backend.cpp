@@ -1,108 +1,50 @@
-// The OpenCL backend: one Session (queue on the device's shared context) and one Workspace
-// per object; each Backend call is one kernel pass (host/opencl/*_opencl.cpp).
+// The OpenCL backend's construction, its name and the factories of lidar_refine/opencl.hpp.
+#include "opencl/opencl_backend.hpp"
+
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
-#include "lidar_refine/opencl.hpp"
-#include "opencl/opencl_stages.hpp"
 
 namespace lidar_refine {
-namespace {
+namespace opencl {
 
-class OpenClBackend final : public Backend {
-  public:
-    explicit OpenClBackend(const OpenClOptions& options)
-        : session_(options), workspace_(session_.context()) {}
+OpenClBackend::OpenClBackend(const OpenClOptions& options)
+    : session_(options), workspace_(session_.context()) {}
 
-    std::string name() const override { return "opencl (" + session_.device().info().name + ")"; }
+std::string OpenClBackend::name() const { return "opencl (" + session_.device().info().name + ")"; }
 
-    void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
-                          const NeighbourLists& neighbours,
-                          std::vector<Eigen::Vector3d>& normals_out) override {
-        opencl::estimate_normals(session_, workspace_, positions, neighbours, normals_out);
-    }
-
-    void detect_boundary(const std::vector<Eigen::Vector3d>& positions,
-                         const std::vector<Eigen::Vector3d>& normals,
-                         const NeighbourLists& neighbours, const BoundaryParams& params,
-                         BoundaryDetection& out) override {
-        opencl::detect_boundary(session_, workspace_, positions, normals, neighbours, params, out);
-    }
-
-    void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
-                        const std::vector<Eigen::Vector3d>& normals_in,
-                        const NeighbourLists& neighbours, const NormalSmoothingParams& params,
-                        std::vector<Eigen::Vector3d>& normals_out) override {
-        opencl::smooth_normals(session_, workspace_, positions, normals_in, neighbours, params,
-                               normals_out);
-    }
-
-    void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
-                          const std::vector<Eigen::Vector3d>& normals,
-                          const NeighbourLists& neighbours, const PositionSmoothingParams& params,
-                          std::vector<Eigen::Vector3d>& positions_out) override {
-        opencl::smooth_positions(session_, workspace_, positions_in, normals, neighbours, params,
-                                 positions_out);
-    }
-
-    void estimate_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
-                                      const NeighbourLists& neighbours,
-                                      std::vector<Eigen::Vector3d>& directions_out) override {
-        opencl::estimate_boundary_directions(session_, workspace_, positions, neighbours,
-                                             directions_out);
-    }
-
-    void smooth_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
-                                    const std::vector<Eigen::Vector3d>& directions_in,
-                                    const NeighbourLists& xy_neighbours,
-                                    const NeighbourLists& block_neighbours,
-                                    const BoundaryDirectionSmoothingParams& params,
-                                    std::vector<Eigen::Vector3d>& directions_out) override {
-        opencl::smooth_boundary_directions(session_, workspace_, positions, directions_in,
-                                           xy_neighbours, block_neighbours, params, directions_out);
-    }
-
-    void smooth_boundary_positions(const std::vector<Eigen::Vector3d>& positions_in,
-                                   const std::vector<Eigen::Vector3d>& normals,
-                                   const std::vector<Eigen::Vector3d>& directions,
-                                   const NeighbourLists& xy_neighbours,
-                                   const NeighbourLists& block_neighbours,
-                                   const BoundaryPositionSmoothingParams& params,
-                                   std::vector<Eigen::Vector3d>& positions_out) override {
-        opencl::smooth_boundary_positions(session_, workspace_, positions_in, normals, directions,
-                                          xy_neighbours, block_neighbours, params, positions_out);
-    }
-
-    void follow_interior(const std::vector<Eigen::Vector3d>& before,
-                         const std::vector<Eigen::Vector3d>& after,
-                         const NeighbourLists& boundary_neighbours,
-                         std::vector<Eigen::Vector3d>& positions_out,
-                         std::vector<std::uint8_t>& followed_out) override {
-        opencl::follow_interior(session_, workspace_, before, after, boundary_neighbours,
-                                positions_out, followed_out);
-    }
-
-  private:
-    opencl::Session session_;
-    opencl::Workspace workspace_;
-};
-
-}  // namespace
-
-std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options) {
-    return std::make_unique<OpenClBackend>(options);
+PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule& rule) {
+    return host_upsampling_.upsample_interior(cloud, rule);
 }
 
-std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options) {
-    try {
-        return make_opencl_backend(options);
-    } catch (const NoDeviceError& e) {
-        if (opencl_required(options)) throw;
-        log_warning(std::string(e.what()) + "; using the serial reference backend");
-        return make_reference_backend();
-    }
+PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
+                                            std::vector<Eigen::Vector3d>& directions,
+                                            const GapFillRule& rule) {
+    return host_upsampling_.upsample_boundary(cloud, directions, rule);
+}
+
+FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
+                                              std::vector<Eigen::Vector3d>& directions,
+                                              double detect_radius, double sigma_g,
+                                              const GapFillRule& interior,
+                                              const GapFillRule& boundary) {
+    return host_upsampling_.enhance_features(cloud, directions, detect_radius, sigma_g, interior,
+                                             boundary);
+}
+
+float inverse_square(double sigma) { return static_cast<float>(1.0 / (sigma * sigma)); }
+
+float inverse_influence_scale(double sigma_g_deg) {
+    return static_cast<float>(1.0 / (1.0 - std::cos(degrees_to_radians(sigma_g_deg))));
+}
+
+}  // namespace opencl
+
+std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options) {
+    return std::make_unique<opencl::OpenClBackend>(options);
 }
 
 }  // namespace lidar_refine

@@ -1,11 +1,11 @@
-// SPEC 2.4: boundary direction smoothing in an x-y part (all blocks) and a z part (own block),
-// the serial reference.
+// algorithm.md 2.4: boundary direction smoothing in an x-y part (all blocks) and a z part (own
+// block), the serial reference.
 
 #include <cmath>
 
-#include "lidar_refine/parallel.hpp"
+#include "core/parallel.hpp"
 #include "reference/bilateral.hpp"
-#include "reference/reference_stages.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace lidar_refine::reference {
 namespace {
@@ -54,12 +54,12 @@ double smooth_z(const std::vector<Eigen::Vector3d>& positions,
 
 }  // namespace
 
-void smooth_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
-                                const std::vector<Eigen::Vector3d>& directions_in,
-                                const NeighbourLists& xy_neighbours,
-                                const NeighbourLists& block_neighbours,
-                                const BoundaryDirectionSmoothingParams& params,
-                                std::vector<Eigen::Vector3d>& directions_out) {
+void ReferenceBackend::smooth_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
+                                                  const std::vector<Eigen::Vector3d>& directions_in,
+                                                  const NeighbourLists& xy_neighbours,
+                                                  const NeighbourLists& block_neighbours,
+                                                  const BoundaryDirectionSmoothingParams& params,
+                                                  std::vector<Eigen::Vector3d>& directions_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     directions_out.resize(positions.size());
     parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {

@@ -1,17 +1,17 @@
-// SPEC 2.6 + D8: interior points in the way of a moved boundary point move with it (gather
+// algorithm.md 2.6 + D8: interior points in the way of a moved boundary point move with it (gather
 // form: each interior point takes the move of its nearest pushing boundary point), the serial
 // reference.
 
-#include "lidar_refine/parallel.hpp"
-#include "reference/reference_stages.hpp"
+#include "core/parallel.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace lidar_refine::reference {
 
-void follow_interior(const std::vector<Eigen::Vector3d>& before,
-                     const std::vector<Eigen::Vector3d>& after,
-                     const NeighbourLists& boundary_neighbours,
-                     std::vector<Eigen::Vector3d>& positions_out,
-                     std::vector<std::uint8_t>& followed_out) {
+void ReferenceBackend::follow_interior(const std::vector<Eigen::Vector3d>& before,
+                                       const std::vector<Eigen::Vector3d>& after,
+                                       const NeighbourLists& boundary_neighbours,
+                                       std::vector<Eigen::Vector3d>& positions_out,
+                                       std::vector<std::uint8_t>& followed_out) {
     positions_out.resize(before.size());
     followed_out.assign(before.size(), 0);
     parallel_for_chunks(before.size(), [&](std::size_t begin, std::size_t end) {

@@ -1,15 +1,16 @@
-// SPEC 2.1: bilateral normal smoothing (paper Eq. 4 with X_i = n_i), the serial reference.
+// algorithm.md 2.1: bilateral normal smoothing (paper Eq. 4 with X_i = n_i), the serial reference.
 
-#include "lidar_refine/parallel.hpp"
+#include "core/parallel.hpp"
 #include "reference/bilateral.hpp"
-#include "reference/reference_stages.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace lidar_refine::reference {
 
-void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
-                    const std::vector<Eigen::Vector3d>& normals_in,
-                    const NeighbourLists& neighbours, const NormalSmoothingParams& params,
-                    std::vector<Eigen::Vector3d>& normals_out) {
+void ReferenceBackend::smooth_normals(const std::vector<Eigen::Vector3d>& positions,
+                                      const std::vector<Eigen::Vector3d>& normals_in,
+                                      const NeighbourLists& neighbours,
+                                      const NormalSmoothingParams& params,
+                                      std::vector<Eigen::Vector3d>& normals_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     normals_out.resize(positions.size());
     parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {

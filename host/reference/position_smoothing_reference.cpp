@@ -1,15 +1,16 @@
-// SPEC 2.2: bilateral position smoothing along the normal, the serial reference.
+// algorithm.md 2.2: bilateral position smoothing along the normal, the serial reference.
 
-#include "lidar_refine/parallel.hpp"
+#include "core/parallel.hpp"
 #include "reference/bilateral.hpp"
-#include "reference/reference_stages.hpp"
+#include "reference/reference_backend.hpp"
 
 namespace lidar_refine::reference {
 
-void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
-                      const std::vector<Eigen::Vector3d>& normals, const NeighbourLists& neighbours,
-                      const PositionSmoothingParams& params,
-                      std::vector<Eigen::Vector3d>& positions_out) {
+void ReferenceBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
+                                        const std::vector<Eigen::Vector3d>& normals,
+                                        const NeighbourLists& neighbours,
+                                        const PositionSmoothingParams& params,
+                                        std::vector<Eigen::Vector3d>& positions_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     positions_out.resize(positions_in.size());
     parallel_for_chunks(positions_in.size(), [&](std::size_t begin, std::size_t end) {

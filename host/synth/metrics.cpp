@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <string>
 
+#include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
-#include "lidar_refine/neighbours.hpp"
-#include "lidar_refine/parallel.hpp"
-#include "lidar_refine/synth.hpp"
+#include "neighbours/neighbours.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine {
 namespace {

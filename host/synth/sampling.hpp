@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "lidar_refine/synth.hpp"
 #include "synth/roof_geometry.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine::synth {
 

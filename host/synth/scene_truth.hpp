@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "lidar_refine/synth.hpp"
 #include "synth/roof_geometry.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine::synth {
 

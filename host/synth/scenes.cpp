@@ -6,10 +6,10 @@
 #include <string>
 
 #include "lidar_refine/error.hpp"
-#include "lidar_refine/synth.hpp"
 #include "synth/roof_shapes.hpp"
 #include "synth/sampling.hpp"
 #include "synth/scene_truth.hpp"
+#include "synth/synth.hpp"
 #include "synth/tile.hpp"
 
 namespace lidar_refine {

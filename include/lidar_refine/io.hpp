@@ -42,6 +42,14 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
 PointCloud read_xyz(const std::string& path);
 void write_xyz(const std::string& path, const PointCloud& cloud, const WriteOptions& options);
 
+/// Writes `contents` to `path` through a temporary beside it that is renamed at the end, so the
+/// file is complete or absent (reports, manifests). Throws IoError naming the file.
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+/// Checks that `path` can be written, before the work that produces it: creates its temporary
+/// beside it and removes it again. Throws IoError naming the file.
+void check_output_writable(const std::string& path);
+
 /// What `lidar-refine info` reports about a file beyond the points themselves.
 struct FileSummary {
     std::string format;    ///< e.g. "LAS 1.4, point format 6, 38-byte records"

@@ -1,6 +1,6 @@
 #pragma once
 /// @file opencl.hpp
-/// The OpenCL engine (SPEC section 4): device discovery and choice, and the factory of the
+/// The OpenCL engine (algorithm.md section 4): device discovery and choice, and the factory of the
 /// OpenCL backend. The kernels are embedded in the library at build time and built lazily, once
 /// per (kernel, build options, device) in a process.
 ///
@@ -81,7 +81,7 @@ bool opencl_required(const OpenClOptions& options);
 /// Throws NoDeviceError when no device matches, InvalidParameter for a work-group size above
 /// the device's limit, OpenClError when the device cannot be opened.
 ///
-/// Differs from the serial reference: computes in float32 on the local frame (SPEC D1), so
+/// Differs from the serial reference: computes in float32 on the local frame (algorithm.md D1), so
 /// results agree with the reference within the tolerances of tests/opencl_equivalence_test.cpp,
 /// and are byte-identical across runs, PoCL thread counts and work-group sizes.
 std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options);

@@ -14,7 +14,8 @@
 
 namespace lidar_refine {
 
-/// Point spacing estimate (SPEC D2): s = sqrt(A / N) over the occupied cells of an x-y grid.
+/// Point spacing estimate (algorithm.md D2): s = sqrt(A / N) over the occupied cells of an x-y
+/// grid.
 struct SpacingParams {
     /// Point spacing s, metres. Default 0 = estimate it from the cloud (D2). Valid: 0 or > 0.
     /// Every derived length scales with it, so a larger value widens every neighbourhood.
@@ -26,7 +27,7 @@ struct SpacingParams {
     void validate() const;
 };
 
-/// PCA normal estimation (SPEC D3), used only when the input has no normals.
+/// PCA normal estimation (algorithm.md D3), used only when the input has no normals.
 struct NormalParams {
     /// Neighbours besides the point itself, count. Default 16. Valid: [3, 256]. More neighbours
     /// give smoother normals and rounder ridges.
@@ -38,7 +39,8 @@ struct NormalParams {
     void validate() const;
 };
 
-/// Roof blocks (SPEC D4) and boundary detection (SPEC section 1, D5): both share r and h.
+/// Roof blocks (algorithm.md D4) and boundary detection (algorithm.md section 1, D5): both share r
+/// and h.
 ///
 /// Differs from the paper: the literal criterion (largest angular gap of N_r(p) > theta_c)
 /// labels about a quarter of the interior of noisy scan-line data as boundary, so the
@@ -78,7 +80,7 @@ struct BoundaryParams {
     double theta_c() const;
 };
 
-/// Normal smoothing (SPEC 2.1): bilateral filter of normals over N_r(p).
+/// Normal smoothing (algorithm.md 2.1): bilateral filter of normals over N_r(p).
 struct NormalSmoothingParams {
     /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
@@ -96,7 +98,7 @@ struct NormalSmoothingParams {
     void validate() const;
 };
 
-/// Position smoothing (SPEC 2.2): each point moves along its normal towards the bilateral
+/// Position smoothing (algorithm.md 2.2): each point moves along its normal towards the bilateral
 /// average of its projections onto the neighbours' tangent planes.
 struct PositionSmoothingParams {
     /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
@@ -113,8 +115,8 @@ struct PositionSmoothingParams {
     void validate() const;
 };
 
-/// Boundary direction estimation (SPEC 2.3): principal axis of b and its k nearest same-block
-/// boundary points.
+/// Boundary direction estimation (algorithm.md 2.3): principal axis of b and its k nearest
+/// same-block boundary points.
 struct BoundaryDirectionParams {
     /// Same-block boundary neighbours besides b, count. Default 8 (D7). Valid: [1, 256]. More
     /// neighbours give straighter directions and rounder corners.
@@ -123,7 +125,7 @@ struct BoundaryDirectionParams {
     void validate() const;
 };
 
-/// Boundary direction smoothing (SPEC 2.4): x-y part over N^B_r(b), z part over N^Bs_r(b).
+/// Boundary direction smoothing (algorithm.md 2.4): x-y part over N^B_r(b), z part over N^Bs_r(b).
 struct BoundaryDirectionSmoothingParams {
     /// Neighbourhood radius r (x-y distance), metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
@@ -139,10 +141,10 @@ struct BoundaryDirectionSmoothingParams {
     void validate() const;
 };
 
-/// Boundary position smoothing (SPEC 2.5): b moves in its tangent plane, perpendicular to d_b,
-/// towards the bilateral average of its projections onto lines through the neighbours.
-/// Differs from the paper: the line through b_i runs along the bisector of d_b and d_i, not
-/// d_i, which keeps curved boundaries in place (docs/decisions.md).
+/// Boundary position smoothing (algorithm.md 2.5): b moves in its tangent plane, perpendicular to
+/// d_b, towards the bilateral average of its projections onto lines through the neighbours. Differs
+/// from the paper: the line through b_i runs along the bisector of d_b and d_i, not d_i, which
+/// keeps curved boundaries in place (docs/decisions.md).
 struct BoundaryPositionSmoothingParams {
     /// Neighbourhood radius r (x-y distance), metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
@@ -158,8 +160,8 @@ struct BoundaryPositionSmoothingParams {
     void validate() const;
 };
 
-/// Interior follow-up (SPEC 2.6, D8): interior points in the way of a moved boundary point move
-/// with it, so none is left outside the boundary.
+/// Interior follow-up (algorithm.md 2.6, D8): interior points in the way of a moved boundary point
+/// move with it, so none is left outside the boundary.
 struct InteriorFollowParams {
     /// Whether the follow-up runs after each boundary position iteration. Default true.
     bool enabled = true;
@@ -171,7 +173,7 @@ struct InteriorFollowParams {
     void validate() const;
 };
 
-/// Interior and boundary gap filling (SPEC 3.1, 3.2).
+/// Interior and boundary gap filling (algorithm.md 3.1, 3.2).
 struct UpsamplingParams {
     /// Target spacing gamma, metres. Default 0 = s. Valid: 0 or > 0. Smaller values insert more
     /// points.
@@ -200,7 +202,7 @@ struct UpsamplingParams {
     void validate() const;
 };
 
-/// Feature enhancing (SPEC 3.3): denser filling near ridges and boundaries.
+/// Feature enhancing (algorithm.md 3.3): denser filling near ridges and boundaries.
 struct FeatureEnhanceParams {
     /// Whether feature enhancing runs after gap filling. Default true.
     bool enabled = true;

@@ -2,9 +2,10 @@
 /// @file point_cloud.hpp
 /// The point cloud model every stage reads and writes.
 ///
-/// Positions live in a local frame (SPEC D1): `origin` (metres, in the file's coordinate system)
-/// was subtracted on load and is added back on write, so UTM-size coordinates never reach float32.
-/// Points [0, original_count) are the file's points in input order; inserted points follow.
+/// Positions live in a local frame (docs/algorithm.md D1): `origin` (metres, in the file's
+/// coordinate system) was subtracted on load and is added back on write, so UTM-size coordinates
+/// never reach float32. Points [0, original_count) are the file's points in input order; inserted
+/// points follow.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -13,17 +14,17 @@
 #include <string>
 #include <vector>
 
-#include "../../kernels/shared_types.h"
-
 namespace lidar_refine {
 
-/// Per-point label (written as the PLY property `label` and a LAS 1.4 extra-bytes field).
+/// Per-point label (written as the PLY property `label` and a LAS 1.4 extra-bytes field). The
+/// values are a file format: host/core/point_cloud.cpp checks them against the kernels'
+/// LR_LABEL_* constants (kernels/shared_types.h).
 enum class PointLabel : std::uint8_t {
-    kInterior = LR_LABEL_INTERIOR,
-    kBoundary = LR_LABEL_BOUNDARY,
-    kInsertedInterior = LR_LABEL_INSERTED_INTERIOR,
-    kInsertedBoundary = LR_LABEL_INSERTED_BOUNDARY,
-    kInsertedFeature = LR_LABEL_INSERTED_FEATURE,
+    kInterior = 0,
+    kBoundary = 1,
+    kInsertedInterior = 2,
+    kInsertedBoundary = 3,
+    kInsertedFeature = 4,
 };
 
 /// Whether a label marks a boundary point (original or inserted).
@@ -76,7 +77,7 @@ struct PointCloud {
     Eigen::Vector3d world(std::size_t i) const { return origin + positions[i]; }
 };
 
-/// SPEC D1: the centre of the x-y-z bounding box, rounded to whole metres.
+/// docs/algorithm.md D1: the centre of the x-y-z bounding box, rounded to whole metres.
 Eigen::Vector3d choose_local_origin(const std::vector<Eigen::Vector3d>& world_positions);
 
 /// Builds a cloud of original points from world coordinates, shifting them to a local frame.

@@ -10,7 +10,7 @@
 
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
-#include "lidar_refine/synth.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine::testing {
 
@@ -34,7 +34,7 @@ std::vector<NamedCloud> synthetic_inputs() {
     }
     SceneOptions scan;
     scan.sampling = Sampling::kScanlines;
-    scan.noise_sigma = 0.125;  // 0.25 s at the default 0.5 m spacing (SPEC section 1)
+    scan.noise_sigma = 0.125;  // 0.25 s at the default 0.5 m spacing (algorithm.md section 1)
     scan.seed = 7;
     inputs.push_back({"gable-scanlines-noisy", make_scene("gable", scan).cloud});
     SceneOptions tile;

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "lidar_refine/backend.hpp"
-#include "lidar_refine/neighbours.hpp"
 #include "lidar_refine/point_cloud.hpp"
+#include "neighbours/neighbours.hpp"
 
 namespace lidar_refine::testing {
 
@@ -49,8 +49,8 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 /// Angle between the lines along a and b in degrees (sign-free).
 double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
-/// Per point, whether the plane choice of the normal estimation (SPEC D3 as the reference does
-/// it: the PCA plane of the point or of a neighbour with the lowest residual plus squared
+/// Per point, whether the plane choice of the normal estimation (algorithm.md D3 as the reference
+/// does it: the PCA plane of the point or of a neighbour with the lowest residual plus squared
 /// distance) is a near tie: some plane whose normal differs from the winner's by more than
 /// `angle_deg` scores within `band` (square metres) of it. Computed here in double, on its own,
 /// as the decision statistic the equivalence test excludes by rule.

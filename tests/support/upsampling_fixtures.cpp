@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "lidar_refine/backend.hpp"
-#include "lidar_refine/neighbours.hpp"
+#include "neighbours/neighbours.hpp"
 
 namespace lidar_refine::testing {
 

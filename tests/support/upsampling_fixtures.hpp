@@ -10,7 +10,7 @@
 
 #include "lidar_refine/params.hpp"
 #include "lidar_refine/point_cloud.hpp"
-#include "lidar_refine/upsample.hpp"
+#include "lidar_refine/refine.hpp"
 
 namespace lidar_refine::testing {
 

@@ -1,0 +1,49 @@
+#include "core/parallel.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace lidar_refine {
+
+std::size_t host_thread_count() {
+    if (const char* env = std::getenv("LIDAR_REFINE_THREADS")) {
+        const long value = std::strtol(env, nullptr, 10);
+        if (value > 0) return static_cast<std::size_t>(value);
+    }
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+void parallel_for_chunks(std::size_t count,
+                         const std::function<void(std::size_t, std::size_t)>& body) {
+    // Small loops are not worth a thread start.
+    constexpr std::size_t kMinChunk = 2048;
+    const std::size_t threads = std::min(host_thread_count(), (count + kMinChunk - 1) / kMinChunk);
+    if (threads <= 1) {
+        if (count > 0) body(0, count);
+        return;
+    }
+    std::vector<std::exception_ptr> errors(threads);
+    std::vector<std::thread> workers;
+    workers.reserve(threads);
+    for (std::size_t t = 0; t < threads; ++t) {
+        const std::size_t begin = count * t / threads;
+        const std::size_t end = count * (t + 1) / threads;
+        workers.emplace_back([&, t, begin, end] {
+            try {
+                body(begin, end);
+            } catch (...) {
+                errors[t] = std::current_exception();
+            }
+        });
+    }
+    for (auto& worker : workers) worker.join();
+    for (const auto& error : errors) {
+        if (error) std::rethrow_exception(error);
+    }
+}
+
+}  // namespace lidar_refine

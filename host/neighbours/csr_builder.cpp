@@ -1,0 +1,51 @@
+#include "neighbours/csr_builder.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "core/parallel.hpp"
+#include "lidar_refine/error.hpp"
+
+namespace lidar_refine {
+
+NeighbourLists build_rows(std::size_t count,
+                          const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row) {
+    if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+        throw InputError("neighbours: too many points for int32 neighbour lists (" +
+                         std::to_string(count) + ")");
+    }
+    // Fixed chunking, independent of the thread count, concatenated in order.
+    const std::size_t chunks =
+        std::max<std::size_t>(1, std::min<std::size_t>(count / 1024 + 1, 64));
+    std::vector<std::vector<std::int32_t>> chunk_indices(chunks);
+    std::vector<std::size_t> counts(count, 0);
+    parallel_for_chunks(chunks, [&](std::size_t c0, std::size_t c1) {
+        std::vector<std::int32_t> found;
+        for (std::size_t c = c0; c < c1; ++c) {
+            for (std::size_t i = count * c / chunks; i < count * (c + 1) / chunks; ++i) {
+                found.clear();
+                row(i, found);
+                counts[i] = found.size();
+                chunk_indices[c].insert(chunk_indices[c].end(), found.begin(), found.end());
+            }
+        }
+    });
+    NeighbourLists lists;
+    lists.offsets.assign(count + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        total += counts[i];
+        if (total > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+            throw InputError("neighbours: neighbour lists exceed the int32 index range");
+        }
+        lists.offsets[i + 1] = static_cast<std::int32_t>(total);
+    }
+    lists.indices.reserve(total);
+    for (const auto& part : chunk_indices) {
+        lists.indices.insert(lists.indices.end(), part.begin(), part.end());
+    }
+    return lists;
+}
+
+}  // namespace lidar_refine

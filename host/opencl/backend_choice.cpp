@@ -1,0 +1,39 @@
+// What every build has of lidar_refine/opencl.hpp, with or without the engine: the device
+// descriptions, the "required" rule and the choice of `--backend auto`.
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+#include "lidar_refine/backend.hpp"
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/log.hpp"
+#include "lidar_refine/opencl.hpp"
+
+namespace lidar_refine {
+
+std::string OpenClDeviceInfo::full_name() const { return platform + " / " + name; }
+
+std::string OpenClDeviceInfo::describe() const {
+    std::ostringstream line;
+    line << "[" << index << "] " << full_name() << " (" << type << ", " << version << ", "
+         << compute_units << " compute units, " << (global_memory_bytes >> 20) << " MiB)";
+    return line.str();
+}
+
+bool opencl_required(const OpenClOptions& options) {
+    if (options.require) return true;
+    const char* env = std::getenv("LIDAR_REFINE_REQUIRE_OPENCL");
+    return env != nullptr && std::string(env) != "" && std::string(env) != "0";
+}
+
+std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options) {
+    try {
+        return make_opencl_backend(options);
+    } catch (const NoDeviceError& e) {
+        if (opencl_required(options)) throw;
+        log_warning(std::string(e.what()) + "; using the serial reference backend");
+        return make_reference_backend();
+    }
+}
+
+}  // namespace lidar_refine

@@ -1,0 +1,36 @@
+// algorithm.md D3: PCA normals on the device: a plane per point (kernels/normal_estimation.cl),
+// then the best fitting plane of each point's neighbourhood (kernels/best_plane.cl).
+#include "opencl/opencl_backend.hpp"
+
+namespace lidar_refine::opencl {
+
+void OpenClBackend::estimate_normals(const std::vector<Eigen::Vector3d>& positions,
+                                     const NeighbourLists& neighbours,
+                                     std::vector<Eigen::Vector3d>& normals_out) {
+    const std::size_t n = positions.size();
+    cl_command_queue queue = session_.queue();
+    workspace_.prepare(queue, n);
+    upload_positions(queue, positions, workspace_.positions);
+    upload_lists(queue, neighbours, n, "normals: neighbour lists", workspace_.lists_a);
+    workspace_.floats_a.resize(queue, n);
+    cl_kernel kernel = session_.kernel("normal_estimation");
+    KernelArgs(kernel)
+        .points(workspace_.positions, n)
+        .lists(workspace_.lists_a)
+        .field(workspace_.vectors_a)
+        .field(workspace_.vectors_b)
+        .buffer(workspace_.floats_a);
+    session_.enqueue(kernel, n);
+    cl_kernel choose = session_.kernel("best_plane");
+    KernelArgs(choose)
+        .points(workspace_.positions, n)
+        .lists(workspace_.lists_a)
+        .field(workspace_.vectors_a)
+        .field(workspace_.vectors_b)
+        .buffer(workspace_.floats_a)
+        .field(workspace_.vectors_out);
+    session_.enqueue(choose, n);
+    download_vectors(queue, workspace_.vectors_out, normals_out);
+}
+
+}  // namespace lidar_refine::opencl

@@ -1,0 +1,91 @@
+#pragma once
+// The OpenCL engine as a backend: one Session (queue on the device's shared context) and one
+// Workspace per object. Each member is defined in its stage's file, host/opencl/<stage>_opencl.cpp
+// (the twin of host/reference/<stage>_reference.cpp and kernels/<stage>.cl): it converts the
+// double arrays into float fields, runs its kernel over all points and converts the result
+// back. Displacements come back as float offsets that are added to the double positions on the
+// host (algorithm.md D1).
+
+#include <CL/cl.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lidar_refine/opencl.hpp"
+#include "opencl/runtime/kernel_args.hpp"
+#include "opencl/runtime/session.hpp"
+#include "opencl/runtime/transfer.hpp"
+#include "opencl/runtime/workspace.hpp"
+#include "pipeline/compute_backend.hpp"
+#include "reference/reference_backend.hpp"
+
+namespace lidar_refine::opencl {
+
+class OpenClBackend final : public ComputeBackend {
+  public:
+    explicit OpenClBackend(const OpenClOptions& options);
+
+    std::string name() const override;
+
+    void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
+                          const NeighbourLists& neighbours,
+                          std::vector<Eigen::Vector3d>& normals_out) override;
+    void detect_boundary(const std::vector<Eigen::Vector3d>& positions,
+                         const std::vector<Eigen::Vector3d>& normals,
+                         const NeighbourLists& neighbours, const BoundaryParams& params,
+                         BoundaryDetection& out) override;
+    void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
+                        const std::vector<Eigen::Vector3d>& normals_in,
+                        const NeighbourLists& neighbours, const NormalSmoothingParams& params,
+                        std::vector<Eigen::Vector3d>& normals_out) override;
+    void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
+                          const std::vector<Eigen::Vector3d>& normals,
+                          const NeighbourLists& neighbours, const PositionSmoothingParams& params,
+                          std::vector<Eigen::Vector3d>& positions_out) override;
+    void estimate_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
+                                      const NeighbourLists& neighbours,
+                                      std::vector<Eigen::Vector3d>& directions_out) override;
+    void smooth_boundary_directions(const std::vector<Eigen::Vector3d>& positions,
+                                    const std::vector<Eigen::Vector3d>& directions_in,
+                                    const NeighbourLists& xy_neighbours,
+                                    const NeighbourLists& block_neighbours,
+                                    const BoundaryDirectionSmoothingParams& params,
+                                    std::vector<Eigen::Vector3d>& directions_out) override;
+    void smooth_boundary_positions(const std::vector<Eigen::Vector3d>& positions_in,
+                                   const std::vector<Eigen::Vector3d>& normals,
+                                   const std::vector<Eigen::Vector3d>& directions,
+                                   const NeighbourLists& xy_neighbours,
+                                   const NeighbourLists& block_neighbours,
+                                   const BoundaryPositionSmoothingParams& params,
+                                   std::vector<Eigen::Vector3d>& positions_out) override;
+    void follow_interior(const std::vector<Eigen::Vector3d>& before,
+                         const std::vector<Eigen::Vector3d>& after,
+                         const NeighbourLists& boundary_neighbours,
+                         std::vector<Eigen::Vector3d>& positions_out,
+                         std::vector<std::uint8_t>& followed_out) override;
+
+    // Up-sampling (host/opencl/upsampling_opencl.cpp).
+    PassCounts upsample_interior(PointCloud& cloud, const GapFillRule& rule) override;
+    PassCounts upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
+                                 const GapFillRule& rule) override;
+    FeatureCounts enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
+                                   double detect_radius, double sigma_g,
+                                   const GapFillRule& interior,
+                                   const GapFillRule& boundary) override;
+
+  private:
+    Session session_;
+    Workspace workspace_;
+    // The engine has no up-sampling kernels yet (batched insertion, algorithm.md section 4): its
+    // up-sampling runs the serial algorithm on the host, so both backends insert the same points.
+    reference::ReferenceBackend host_upsampling_;
+};
+
+/// 1 / sigma^2 for the spatial weight and 1 / (1 - cos sigma_g) for the influence weight, as the
+/// kernels take them (kernels/common.clh).
+float inverse_square(double sigma);
+float inverse_influence_scale(double sigma_g_deg);
+
+}  // namespace lidar_refine::opencl

@@ -1,0 +1,69 @@
+#pragma once
+// Owning, growable device buffers. A buffer keeps a capacity above its size, so points can be
+// appended between kernel rounds (the batched up-sampling of algorithm.md section 4) without moving
+// the whole array each time; growth copies the old content on the device.
+
+#include <CL/cl.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "opencl/runtime/cl_handle.hpp"
+
+namespace lidar_refine::opencl {
+
+/// An untyped device array of `size()` elements of `element_size` bytes.
+class DeviceBuffer {
+  public:
+    DeviceBuffer(cl_context context, std::size_t element_size);
+
+    cl_context context() const { return context_; }
+    std::size_t size() const { return size_; }
+    std::size_t capacity() const { return capacity_; }
+    /// Never null: a buffer of size 0 still holds one element, since OpenCL has no empty buffer.
+    cl_mem get() const { return mem_.get(); }
+
+    /// Sets the size; growing past the capacity reallocates (by at least half) and keeps the
+    /// first size() elements. Elements past the old size are unspecified.
+    void resize(cl_command_queue queue, std::size_t count);
+    /// Writes `count` elements from host memory at element `offset` (blocking).
+    void write(cl_command_queue queue, const void* data, std::size_t count, std::size_t offset);
+    /// Reads `count` elements at element `offset` into host memory (blocking).
+    void read(cl_command_queue queue, void* data, std::size_t count, std::size_t offset) const;
+
+  private:
+    cl_context context_;
+    std::size_t element_size_;
+    std::size_t size_ = 0;
+    std::size_t capacity_ = 0;
+    MemHandle mem_;
+
+    void allocate(std::size_t capacity);
+};
+
+/// A typed DeviceBuffer of trivially copyable T (float, cl_int, ...).
+template <class T>
+class Buffer : public DeviceBuffer {
+  public:
+    explicit Buffer(cl_context context) : DeviceBuffer(context, sizeof(T)) {}
+
+    /// Replaces the content with `values`.
+    void upload(cl_command_queue queue, const std::vector<T>& values) {
+        resize(queue, values.size());
+        write(queue, values.data(), values.size(), 0);
+    }
+    /// Appends `values` after the current content.
+    void append(cl_command_queue queue, const std::vector<T>& values) {
+        const std::size_t old = size();
+        resize(queue, old + values.size());
+        write(queue, values.data(), values.size(), old);
+    }
+    /// The whole content.
+    std::vector<T> download(cl_command_queue queue) const {
+        std::vector<T> values(size());
+        read(queue, values.data(), values.size(), 0);
+        return values;
+    }
+};
+
+}  // namespace lidar_refine::opencl

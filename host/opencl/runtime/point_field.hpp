@@ -1,0 +1,48 @@
+#pragma once
+// Per-point vectors on the device in the structure-of-arrays layout of kernels/common.clh:
+// component c of point i at [c * stride + i]. The stride is the capacity, so points appended
+// between kernel rounds get the next indices and no existing point moves.
+
+#include <CL/cl.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "opencl/runtime/device_buffer.hpp"
+
+namespace lidar_refine::opencl {
+
+class PointField {
+  public:
+    PointField(cl_context context, int components);
+
+    std::size_t size() const { return size_; }
+    int components() const { return components_; }
+    /// The stride the kernels take: the capacity in points.
+    int stride() const { return static_cast<int>(capacity_); }
+    const DeviceBuffer& buffer() const { return buffer_; }
+
+    std::size_t capacity() const { return capacity_; }
+    /// Gives room for `capacity` points (a larger stride), keeping the content.
+    void reserve(cl_command_queue queue, std::size_t capacity);
+    /// Sets the point count. Growing past the capacity lays the components out again with a
+    /// larger stride (by at least half), keeping the first size() points.
+    void resize(cl_command_queue queue, std::size_t count);
+    /// Replaces the content: `soa` holds components() * count floats, component-major.
+    void upload(cl_command_queue queue, const std::vector<float>& soa, std::size_t count);
+    /// Appends `count` points given component-major in `soa`.
+    void append(cl_command_queue queue, const std::vector<float>& soa, std::size_t count);
+    /// The content, component-major: components() * size() floats.
+    std::vector<float> download(cl_command_queue queue) const;
+
+  private:
+    int components_;
+    std::size_t size_ = 0;
+    std::size_t capacity_ = 1;
+    Buffer<float> buffer_;
+
+    void write_points(cl_command_queue queue, const std::vector<float>& soa, std::size_t count,
+                      std::size_t first);
+};
+
+}  // namespace lidar_refine::opencl

@@ -1,0 +1,97 @@
+#include "opencl/runtime/transfer.hpp"
+
+#include <atomic>
+
+#include "core/parallel.hpp"
+#include "lidar_refine/error.hpp"
+
+namespace lidar_refine::opencl {
+
+void upload_positions(cl_command_queue queue, const std::vector<Eigen::Vector3d>& positions,
+                      PointField& field) {
+    const std::size_t n = positions.size();
+    std::vector<float> soa(6 * n);
+    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                const double value = positions[i][static_cast<Eigen::Index>(c)];
+                const auto hi = static_cast<float>(value);
+                soa[c * n + i] = hi;
+                soa[(c + 3) * n + i] = static_cast<float>(value - static_cast<double>(hi));
+            }
+        }
+    });
+    field.upload(queue, soa, n);
+}
+
+void upload_vectors(cl_command_queue queue, const std::vector<Eigen::Vector3d>& vectors,
+                    PointField& field) {
+    const std::size_t n = vectors.size();
+    std::vector<float> soa(3 * n);
+    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                soa[c * n + i] = static_cast<float>(vectors[i][static_cast<Eigen::Index>(c)]);
+            }
+        }
+    });
+    field.upload(queue, soa, n);
+}
+
+void download_vectors(cl_command_queue queue, const PointField& field,
+                      std::vector<Eigen::Vector3d>& out) {
+    const std::size_t n = field.size();
+    const std::vector<float> soa = field.download(queue);
+    out.resize(n);
+    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            out[i] = Eigen::Vector3d(soa[i], soa[n + i], soa[2 * n + i]);
+        }
+    });
+}
+
+void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
+                  const std::string& what, DeviceLists& out) {
+    require_size(what + " rows", lists.point_count(), point_count);
+    if (lists.offsets.front() != 0 ||
+        static_cast<std::size_t>(lists.offsets.back()) != lists.indices.size()) {
+        throw InputError("opencl: " + what + " offsets span [" +
+                         std::to_string(lists.offsets.front()) + ", " +
+                         std::to_string(lists.offsets.back()) + "] but hold " +
+                         std::to_string(lists.indices.size()) + " ids");
+    }
+    // The first bad row by index, so the message does not depend on the thread count.
+    std::atomic<std::size_t> bad_row{point_count};
+    parallel_for_chunks(point_count, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            bool bad = lists.offsets[i] > lists.offsets[i + 1];
+            for (std::int32_t k = lists.offsets[i]; !bad && k < lists.offsets[i + 1]; ++k) {
+                const std::int32_t id = lists.indices[static_cast<std::size_t>(k)];
+                bad = id < 0 || static_cast<std::size_t>(id) >= point_count;
+            }
+            if (bad) {
+                std::size_t seen = bad_row.load();
+                while (i < seen && !bad_row.compare_exchange_weak(seen, i)) {
+                }
+                return;
+            }
+        }
+    });
+    if (bad_row.load() < point_count) {
+        const std::size_t row = bad_row.load();
+        throw InputError("opencl: " + what + " row " + std::to_string(row) +
+                         " has decreasing offsets or an id outside [0, " +
+                         std::to_string(point_count) + ")");
+    }
+    out.offsets.upload(queue, lists.offsets);
+    out.indices.upload(queue, lists.indices);
+}
+
+void require_size(const std::string& what, std::size_t actual, std::size_t expected) {
+    if (actual != expected) {
+        throw InputError("opencl: " + what + " has " + std::to_string(actual) + " entries for " +
+                         std::to_string(expected) + " points");
+    }
+}
+
+}  // namespace lidar_refine::opencl

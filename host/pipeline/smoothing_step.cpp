@@ -1,0 +1,206 @@
+// The smoothing step (algorithm.md sections 0-2), or only the preparation the up-sampling
+// needs, as stages with a report: the first half of refine_point_cloud.
+
+#include "pipeline/smoothing_step.hpp"
+
+#include <optional>
+
+#include "core/morton_order.hpp"
+#include "neighbours/shared_lists.hpp"
+#include "pipeline/stage_functions.hpp"
+#include "pipeline/stage_timer.hpp"
+
+namespace lidar_refine {
+namespace {
+
+// Fewer than 2 distinct points: no spacing, no neighbourhoods; every point is a boundary
+// point (D5: fewer than 3 neighbours) of block 0 with an upward normal unless it has one.
+void label_degenerate(PointCloud& cloud) {
+    if (!cloud.has_normals()) cloud.normals.assign(cloud.size(), Eigen::Vector3d::UnitZ());
+    cloud.roof_blocks.assign(cloud.size(), 0);
+    cloud.labels.assign(cloud.size(), PointLabel::kBoundary);
+}
+
+// Sorts the cloud along the Morton curve for the stages (neighbour reads of consecutive points
+// then share cache lines: 1.5 - 2x faster lists and passes, docs/performance.md) and puts every
+// point back in input order when the step ends, also when a stage throws.
+class MortonScope {
+  public:
+    explicit MortonScope(PointCloud& cloud) : cloud_(cloud) {
+        // Up-sampled clouds (inserted points after the originals) are smoothed as they are.
+        if (cloud.original_count == cloud.size()) order_ = sort_along_morton_curve(cloud);
+    }
+    MortonScope(const MortonScope&) = delete;
+    MortonScope& operator=(const MortonScope&) = delete;
+    ~MortonScope() {
+        if (!order_.empty()) restore_input_order(cloud_, order_);
+    }
+    // Per-point values computed on the sorted cloud, back in input order.
+    void restore(std::vector<Eigen::Vector3d>& values) const {
+        if (!order_.empty()) restore_input_order(values, order_);
+    }
+
+  private:
+    PointCloud& cloud_;
+    std::vector<std::uint32_t> order_;
+};
+
+// The lists of the stages that read the input positions, from one shared search.
+struct InputPositionLists {
+    NeighbourLists normals;    // empty unless normals are estimated
+    NeighbourLists smoothing;  // N_r with the point, normal smoothing radius
+    NeighbourLists positions;  // position smoothing, when its radius differs
+    NeighbourLists roof;       // roof blocks, when no smoothing list has boundary.radius
+    NeighbourLists boundary;   // boundary detection's candidates
+    bool smooth = true;        // the smoothing lists were built
+};
+
+// Whether the roof blocks need a list of their own (no smoothing list shares their radius).
+bool roof_needs_own_list(const RefineParams& p, bool smooth) {
+    return !smooth || (p.boundary.radius != p.normal_smoothing.radius &&
+                       p.boundary.radius != p.position_smoothing.radius);
+}
+
+InputPositionLists build_input_position_lists(const PointCloud& cloud, const RefineParams& p,
+                                              bool estimate_normals, bool smooth) {
+    SharedListRadii radii;
+    radii.radii = {p.boundary.radius};
+    if (smooth) {
+        radii.radii.push_back(p.normal_smoothing.radius);
+        radii.radii.push_back(p.position_smoothing.radius);
+    }
+    if (estimate_normals) radii.radii.push_back(p.normals.radius);
+    radii.boundary_radius = p.boundary.radius;
+    radii.boundary_max_radius = p.boundary.max_radius;
+    radii.boundary_minimum = boundary_candidate_minimum(p.boundary);
+    SharedNeighbourLists shared(cloud.positions, radii);
+    InputPositionLists lists;
+    if (estimate_normals) {
+        lists.normals =
+            shared.radius_or_knn_lists(p.normals.radius, static_cast<std::size_t>(p.normals.k));
+    }
+    lists.smooth = smooth;
+    if (smooth) {
+        lists.smoothing = shared.radius_lists_with_self(p.normal_smoothing.radius);
+        if (p.position_smoothing.radius != p.normal_smoothing.radius) {
+            lists.positions = shared.radius_lists_with_self(p.position_smoothing.radius);
+        }
+    }
+    if (roof_needs_own_list(p, smooth)) {
+        lists.roof = shared.radius_lists_with_self(p.boundary.radius);
+    }
+    lists.boundary = shared.release_boundary_candidates();
+    return lists;
+}
+
+const NeighbourLists& position_lists(const InputPositionLists& lists, const RefineParams& p) {
+    return p.position_smoothing.radius == p.normal_smoothing.radius ? lists.smoothing
+                                                                    : lists.positions;
+}
+
+const NeighbourLists& roof_lists(const InputPositionLists& lists, const RefineParams& p) {
+    if (roof_needs_own_list(p, lists.smooth)) return lists.roof;
+    if (p.boundary.radius == p.normal_smoothing.radius) return lists.smoothing;
+    return position_lists(lists, p);
+}
+
+}  // namespace
+
+SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params, Backend& backend,
+                                   bool smooth, const ProgressSink& progress,
+                                   std::vector<Eigen::Vector3d>& directions) {
+    SmoothingReport report;
+    report.backend = backend.name();
+    report.point_count = cloud.size();
+    StageTimer stages(report, progress);
+
+    SpacingEstimate spacing;
+    stages.run("spacing", 1, [&] {
+        spacing = estimate_spacing(cloud, params.spacing);
+        return std::size_t{0};
+    });
+    report.spacing = spacing.spacing;
+    report.spacing_estimated = !(params.spacing.spacing > 0.0);
+    report.duplicates = spacing.duplicates;
+    directions.assign(cloud.size(), Eigen::Vector3d::Zero());
+    if (!(spacing.spacing > 0.0)) {
+        report.normals_estimated = !cloud.has_normals();
+        label_degenerate(cloud);
+        report.roof_blocks = cloud.empty() ? 0 : 1;
+        report.boundary_points = cloud.size();
+        return report;
+    }
+    const RefineParams p = params.resolve(spacing.spacing);
+
+    std::optional<MortonScope> morton;
+    stages.run("morton_sort", 1, [&] {
+        morton.emplace(cloud);
+        return std::size_t{0};
+    });
+    // Normal estimation, roof blocks, boundary detection and normal smoothing move no point, so
+    // they and position smoothing read the same positions: one search serves all of them.
+    const bool estimate = !cloud.has_normals();
+    InputPositionLists lists;
+    stages.run("neighbour_lists", 1, [&] {
+        lists = build_input_position_lists(cloud, p, estimate, smooth);
+        return std::size_t{0};
+    });
+    if (estimate) {
+        report.normals_estimated = true;
+        stages.run("normal_estimation", 1, [&] {
+            estimate_normals_with_lists(cloud, backend, lists.normals);
+            lists.normals = NeighbourLists{};
+            return cloud.size();
+        });
+    }
+    stages.run("roof_blocks", 1, [&] {
+        report.roof_blocks =
+            compute_roof_blocks_with_lists(cloud, p.boundary, roof_lists(lists, p));
+        lists.roof = NeighbourLists{};
+        return report.roof_blocks;
+    });
+    stages.run("boundary_detection", 1, [&] {
+        const BoundaryDetection detection =
+            detect_boundary_with_lists(cloud, p.boundary, backend, lists.boundary);
+        lists.boundary = NeighbourLists{};
+        report.boundary_points = 0;
+        for (const std::uint8_t flag : detection.flags) report.boundary_points += flag != 0;
+        return report.boundary_points;
+    });
+    if (smooth) {
+        stages.run("normal_smoothing", p.normal_smoothing.iterations, [&] {
+            smooth_normals_with_lists(cloud, p.normal_smoothing, backend, lists.smoothing);
+            return cloud.size();
+        });
+        stages.run("position_smoothing", p.position_smoothing.iterations, [&] {
+            return smooth_positions_with_lists(cloud, p.position_smoothing, backend,
+                                               position_lists(lists, p));
+        });
+    }
+    lists = InputPositionLists{};
+    stages.run("boundary_direction_estimation", 1, [&] {
+        directions = estimate_boundary_directions(cloud, p.boundary_direction, backend);
+        return report.boundary_points;
+    });
+    if (smooth) {
+        stages.run("boundary_direction_smoothing", p.boundary_direction_smoothing.iterations, [&] {
+            smooth_boundary_directions(cloud, directions, p.boundary_direction_smoothing, backend);
+            return report.boundary_points;
+        });
+        stages.run("boundary_position_smoothing", p.boundary_position_smoothing.iterations, [&] {
+            const BoundarySmoothingCounts counts = smooth_boundary_positions(
+                cloud, directions, p.boundary_position_smoothing, p.interior_follow, backend);
+            report.boundary_moved = counts.boundary_moved;
+            report.interior_followed = counts.interior_followed;
+            return counts.boundary_moved + counts.interior_followed;
+        });
+    }
+    stages.run("morton_restore", 1, [&] {
+        morton->restore(directions);
+        morton.reset();
+        return std::size_t{0};
+    });
+    return report;
+}
+
+}  // namespace lidar_refine

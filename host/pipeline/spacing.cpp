@@ -1,0 +1,124 @@
+// algorithm.md D2: nominal point spacing s = sqrt(A / N) from the occupied cells of an x-y grid.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include "lidar_refine/stages.hpp"
+
+namespace lidar_refine {
+namespace {
+
+bool lexicographic_less(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    if (a.x() != b.x()) return a.x() < b.x();
+    if (a.y() != b.y()) return a.y() < b.y();
+    return a.z() < b.z();
+}
+
+// Distinct positions in lexicographic order; `duplicates` counts the rest.
+std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Eigen::Vector3d>& positions,
+                                                std::size_t& duplicates) {
+    std::vector<Eigen::Vector3d> sorted = positions;
+    std::sort(sorted.begin(), sorted.end(), lexicographic_less);
+    const auto last = std::unique(sorted.begin(), sorted.end());
+    duplicates = static_cast<std::size_t>(sorted.end() - last);
+    sorted.erase(last, sorted.end());
+    return sorted;
+}
+
+// A cell with an empty 4-neighbour lies on the outline and is only partly covered. Weighting it
+// 0.75 keeps the estimate within 5% of the sampler's spacing on grid, jittered, random and
+// scan-line squares 20 spacings wide and within 1% at 200 (docs/decisions.md, D2); weight 1
+// overstates small roofs by up to 13%, 0.5 understates them by up to 20%.
+constexpr double kOutlineCellWeight = 0.75;
+
+// Relative change of s that ends the fixed-point iteration, and the most iterations run.
+constexpr double kSpacingTolerance = 1e-4;
+constexpr int kMaxSpacingIterations = 50;
+
+// Area of the occupied cells of width `cell` whose grid starts at `low`. Cells are packed into
+// one 64-bit key (column-major: x in the high half) so that a plain integer sort dedups them and
+// the y-neighbours of a cell sit next to it in the sorted order.
+double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& low,
+                     double cell) {
+    std::vector<std::uint64_t> keys(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto cx = static_cast<std::uint64_t>(std::floor((points[i].x() - low.x()) / cell));
+        const auto cy = static_cast<std::uint64_t>(std::floor((points[i].y() - low.y()) / cell));
+        keys[i] = (cx << 32) | cy;
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    auto occupied = [&](std::uint64_t key) {
+        return std::binary_search(keys.begin(), keys.end(), key);
+    };
+    constexpr std::uint64_t kColumn = std::uint64_t{1} << 32;
+    double weighted = 0.0;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::uint64_t key = keys[k];
+        // In column or row 0, key - 1 or key - kColumn wraps to a key no cell has, so the cell
+        // counts as outline, which it is.
+        const bool below = k > 0 && keys[k - 1] == key - 1;
+        const bool above = k + 1 < keys.size() && keys[k + 1] == key + 1;
+        const bool inner = below && above && occupied(key - kColumn) && occupied(key + kColumn);
+        weighted += inner ? 1.0 : kOutlineCellWeight;
+    }
+    return weighted * cell * cell;
+}
+
+}  // namespace
+
+SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params) {
+    params.validate();
+    SpacingEstimate estimate;
+    const std::vector<Eigen::Vector3d> points =
+        distinct_positions(cloud.positions, estimate.duplicates);
+    estimate.distinct = points.size();
+    if (params.spacing > 0.0) {
+        estimate.spacing = params.spacing;
+        return estimate;
+    }
+    if (points.size() < 2) return estimate;
+
+    Eigen::Vector3d low = points.front(), high = points.front();
+    for (const Eigen::Vector3d& p : points) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+    }
+    const double count = static_cast<double>(points.size());
+    const Eigen::Vector3d extent = high - low;
+    const double box_area = extent.x() * extent.y();
+    if (!(box_area > 0.0)) {
+        // Points on an axis-aligned line (or a vertical one) cover no area: their spacing is
+        // the length per gap along the line.
+        estimate.spacing = extent.maxCoeff() / (count - 1.0);
+        return estimate;
+    }
+    // Fixed point of s = sqrt(A(cell_factor * s) / N), starting from the bounding box, which
+    // overstates the area; the occupied area shrinks with the cell width, so this converges.
+    // A is averaged over four grid offsets (half a cell apart) so that the estimate does not
+    // jump with the alignment of the grid to the roof's edges.
+    double s = std::sqrt(box_area / count);
+    double area = box_area;
+    for (int iteration = 0; iteration < kMaxSpacingIterations; ++iteration) {
+        const double cell = params.cell_factor * s;
+        area = 0.0;
+        for (int shift = 0; shift < 4; ++shift) {
+            const Eigen::Vector2d offset(shift % 2 == 0 ? 0.0 : 0.5, shift < 2 ? 0.0 : 0.5);
+            area += 0.25 * occupied_area(points, low.head<2>() - offset * cell, cell);
+        }
+        const double next = std::sqrt(area / count);
+        // The occupied area is a step function of the cell width, so the iteration may cycle
+        // between values a few 1e-5 apart instead of converging exactly; a change below
+        // kSpacingTolerance is far inside the estimate's own accuracy (a few percent).
+        const bool converged = std::abs(next - s) <= kSpacingTolerance * s;
+        s = next;
+        if (converged) break;
+    }
+    estimate.spacing = s;
+    estimate.area = area;
+    return estimate;
+}
+
+}  // namespace lidar_refine

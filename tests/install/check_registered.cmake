@@ -1,0 +1,18 @@
+# Fails when a tests/<folder>/<name>_test.cpp is not named in tests/CMakeLists.txt, so a new test
+# file cannot silently stay out of the suite.
+file(GLOB_RECURSE files RELATIVE "${TEST_DIR}" "${TEST_DIR}/*_test.cpp")
+file(READ "${REGISTERED}" listing)
+set(missing "")
+foreach(file IN LISTS files)
+    get_filename_component(name "${file}" NAME_WE)
+    string(REGEX REPLACE "_test$" "" stem "${name}")
+    string(FIND "${listing}" "${stem}" at)
+    if(at EQUAL -1)
+        list(APPEND missing "${file}")
+    endif()
+endforeach()
+if(missing)
+    message(FATAL_ERROR "tests not registered in tests/CMakeLists.txt: ${missing}")
+endif()
+list(LENGTH files count)
+message(STATUS "all ${count} test files are registered")

@@ -1,0 +1,104 @@
+// The OpenCL engine's output is byte-identical for two runs, for PoCL limited to one thread and
+// to two, and for different work-group sizes (algorithm.md section 4: "the same input gives the
+// same points on any device and work-group size"). Each kernel writes only its own point, with no
+// atomics and no cross-item reductions, so scheduling cannot change a bit; these tests catch a
+// kernel that breaks that rule (or a compiler that contracts differently per work-group size).
+//
+// POCL_MAX_PTHREAD_COUNT is read when the platform initialises, so the thread-count runs are
+// child processes of this test binary: the child runs TwoRunsAreByteIdentical, which writes its
+// output to the file named by LIDAR_REFINE_DETERMINISM_OUT.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "lidar_refine/refine.hpp"
+#include "support/cli_runner.hpp"
+#include "support/opencl_fixtures.hpp"
+#include "synth/synth.hpp"
+
+namespace lidar_refine {
+namespace {
+
+// The whole smoothing step on a noisy scan-line tile with holes: every kernel runs, and the
+// boundary stages see corners, steps and holes.
+PointCloud input_cloud() {
+    SceneOptions options;
+    options.target_points = 12000;
+    options.sampling = Sampling::kScanlines;
+    options.noise_sigma = 0.06;
+    options.holes = 3;
+    options.seed = 5;
+    return make_scene("tile", options).cloud;
+}
+
+std::string refine_bytes(Backend& backend) {
+    PointCloud cloud = input_cloud();
+    std::vector<Eigen::Vector3d> directions;
+    const SmoothingReport report =
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only(), {},
+                           &directions)
+            .smoothing;
+    EXPECT_GT(report.boundary_points, 0u);
+    EXPECT_GT(report.boundary_moved, 0u);
+    PointCloud with_directions;
+    with_directions.positions = directions;
+    return testing::cloud_bytes(cloud) + testing::cloud_bytes(with_directions);
+}
+
+std::string self_path() {
+    char buffer[4096];
+    const ssize_t length = readlink("/proc/self/exe", buffer, sizeof(buffer) - 1);
+    if (length <= 0) return {};
+    return std::string(buffer, static_cast<std::size_t>(length));
+}
+
+// Runs this binary's TwoRunsAreByteIdentical in a child with PoCL limited to `threads` and
+// returns the bytes it wrote.
+std::string child_bytes(int threads, const testing::TempDir& dir) {
+    const std::string out = dir.file("threads_" + std::to_string(threads) + ".bin");
+    const std::string command = "POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads) +
+                                " LIDAR_REFINE_DETERMINISM_OUT='" + out + "' '" + self_path() +
+                                "' --gtest_filter=OpenClDeterminism.TwoRunsAreByteIdentical" +
+                                " > '" + out + ".log' 2>&1";
+    const int status = std::system(command.c_str());
+    EXPECT_EQ(status, 0) << command << "\n" << testing::read_file_bytes(out + ".log");
+    return testing::read_file_bytes(out);
+}
+
+TEST(OpenClDeterminism, TwoRunsAreByteIdentical) {
+    const std::string first = refine_bytes(testing::shared_opencl_backend());
+    const auto fresh = testing::make_test_opencl_backend();
+    const std::string second = refine_bytes(*fresh);
+    ASSERT_FALSE(first.empty());
+    EXPECT_TRUE(first == second) << "two runs differ";
+    if (const char* out = std::getenv("LIDAR_REFINE_DETERMINISM_OUT")) {
+        std::ofstream(out, std::ios::binary) << first;
+    }
+}
+
+TEST(OpenClDeterminism, OneAndTwoPoclThreadsGiveTheSameBytes) {
+    testing::TempDir dir("opencl_determinism");
+    const std::string one = child_bytes(1, dir);
+    const std::string two = child_bytes(2, dir);
+    const std::string here = refine_bytes(testing::shared_opencl_backend());
+    ASSERT_FALSE(one.empty());
+    EXPECT_EQ(one.size(), here.size());
+    EXPECT_TRUE(one == two) << "1 and 2 PoCL threads differ";
+    EXPECT_TRUE(one == here) << "a child and this process differ";
+}
+
+TEST(OpenClDeterminism, WorkGroupSizesGiveTheSameBytes) {
+    const std::string reference_bytes = refine_bytes(*testing::make_test_opencl_backend(64));
+    for (const std::size_t size : {std::size_t{16}, std::size_t{128}, std::size_t{1}}) {
+        SCOPED_TRACE(size);
+        EXPECT_TRUE(refine_bytes(*testing::make_test_opencl_backend(size)) == reference_bytes)
+            << "work-group size " << size << " differs from 64";
+    }
+}
+
+}  // namespace
+}  // namespace lidar_refine

@@ -1,0 +1,357 @@
+// The OpenCL engine's plumbing (host/opencl/): device listing and choice, kernel sources and
+// builds, the program cache, growable buffers, and the errors a caller sees. Runs on PoCL in
+// CI; a machine without an OpenCL device fails these tests, it never skips them.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/log.hpp"
+#include "lidar_refine/opencl.hpp"
+#include "opencl/runtime/device_context.hpp"
+#include "opencl/runtime/kernel_args.hpp"
+#include "opencl/runtime/kernel_source.hpp"
+#include "opencl/runtime/point_field.hpp"
+#include "opencl/runtime/session.hpp"
+#include "pipeline/compute_backend.hpp"
+#include "support/cli_runner.hpp"
+#include "support/opencl_fixtures.hpp"
+
+namespace lidar_refine {
+namespace {
+
+// Sets an environment variable for one scope and restores the previous value.
+class ScopedEnv {
+  public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* old = std::getenv(name)) old_ = old;
+        had_ = std::getenv(name) != nullptr;
+        if (value != nullptr) {
+            setenv(name, value, 1);
+        } else {
+            unsetenv(name);
+        }
+    }
+    ~ScopedEnv() {
+        if (had_) {
+            setenv(name_.c_str(), old_.c_str(), 1);
+        } else {
+            unsetenv(name_.c_str());
+        }
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+  private:
+    std::string name_, old_;
+    bool had_ = false;
+};
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+TEST(OpenClDevices, ListingNamesEveryDeviceWithItsIndex) {
+    const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+    ASSERT_FALSE(devices.empty()) << "no OpenCL device: install pocl-opencl-icd";
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        EXPECT_EQ(devices[i].index, i);
+        EXPECT_FALSE(devices[i].platform.empty());
+        EXPECT_FALSE(devices[i].name.empty());
+        EXPECT_GT(devices[i].compute_units, 0u);
+        EXPECT_GT(devices[i].global_memory_bytes, 0u);
+        EXPECT_TRUE(contains(devices[i].describe(), devices[i].full_name()));
+        EXPECT_TRUE(contains(devices[i].describe(), "[" + std::to_string(i) + "]"));
+    }
+}
+
+TEST(OpenClDevices, SelectorsByIndexAndByNameFindTheSameDevice) {
+    const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+    ASSERT_FALSE(devices.empty());
+    const ScopedEnv no_env("LIDAR_REFINE_OPENCL_DEVICE", nullptr);
+    OpenClOptions by_index;
+    by_index.device = "0";
+    EXPECT_EQ(select_opencl_device(by_index).full_name(), devices[0].full_name());
+    // Part of the name, in another case: matching is case-insensitive.
+    OpenClOptions by_name;
+    by_name.device = devices[0].name.substr(0, 6);
+    for (char& c : by_name.device) c = static_cast<char>(std::toupper(c));
+    EXPECT_EQ(select_opencl_device(by_name).index, 0u);
+    // The environment variable stands in for an empty selector.
+    const ScopedEnv env("LIDAR_REFINE_OPENCL_DEVICE", "0");
+    EXPECT_EQ(select_opencl_device(OpenClOptions{}).index, 0u);
+}
+
+TEST(OpenClDevices, AnImpossibleSelectorNamesWhatWasLookedFor) {
+    const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
+    ASSERT_FALSE(devices.empty());
+    for (const char* selector : {"no-such-device-xyz", "97"}) {
+        OpenClOptions options;
+        options.device = selector;
+        try {
+            make_opencl_backend(options);
+            FAIL() << "expected NoDeviceError for '" << selector << "'";
+        } catch (const NoDeviceError& e) {
+            const std::string message = e.what();
+            EXPECT_TRUE(contains(message, std::string("'") + selector + "'")) << message;
+            EXPECT_TRUE(contains(message, devices[0].full_name())) << message;
+            EXPECT_EQ(message.rfind("opencl: ", 0), 0u) << message;
+        }
+    }
+}
+
+// Without any OpenCL platform (the ICD loader pointed at an empty vendor folder) the listing is
+// empty and asking for a device says what to install. The loader reads OCL_ICD_VENDORS once per
+// process, so the test runs itself in a child process with it set; the child checks the absence.
+TEST(OpenClDevices, NoPlatformListsNothingAndExplainsWhy) {
+    if (std::getenv("LIDAR_REFINE_NO_PLATFORM_CHILD") != nullptr) {
+        EXPECT_TRUE(list_opencl_devices().empty());
+        try {
+            make_opencl_backend(OpenClOptions{});
+            FAIL() << "expected NoDeviceError";
+        } catch (const NoDeviceError& e) {
+            EXPECT_TRUE(contains(e.what(), "no OpenCL device found")) << e.what();
+            EXPECT_TRUE(contains(e.what(), "pocl-opencl-icd")) << e.what();
+        }
+        return;
+    }
+    testing::TempDir dir("opencl_no_platform");
+    char self[4096];
+    const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
+    ASSERT_GT(length, 0);
+    const std::string command =
+        "LIDAR_REFINE_NO_PLATFORM_CHILD=1 OCL_ICD_VENDORS='" + dir.path() + "' '" +
+        std::string(self, static_cast<std::size_t>(length)) +
+        "' --gtest_filter=OpenClDevices.NoPlatformListsNothingAndExplainsWhy > '" +
+        dir.file("log") + "' 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << testing::read_file_bytes(dir.file("log"));
+    EXPECT_TRUE(contains(testing::read_file_bytes(dir.file("log")), "[  PASSED  ] 1 test"));
+}
+
+TEST(OpenClDevices, AutoFallsBackWithOneWarningUnlessRequired) {
+    OpenClOptions absent;
+    absent.device = "no-such-device-xyz";
+    std::vector<std::string> warnings;
+    set_log_sink([&](LogLevel level, const std::string& message) {
+        if (level == LogLevel::kWarning) warnings.push_back(message);
+    });
+    {
+        const ScopedEnv not_required("LIDAR_REFINE_REQUIRE_OPENCL", nullptr);
+        EXPECT_FALSE(opencl_required(absent));
+        const auto backend = make_auto_backend(absent);
+        EXPECT_EQ(backend->name(), "reference");
+        ASSERT_EQ(warnings.size(), 1u);
+        EXPECT_TRUE(contains(warnings[0], "no-such-device-xyz")) << warnings[0];
+        // A device that exists is used.
+        EXPECT_EQ(make_auto_backend(OpenClOptions{})->name().rfind("opencl", 0), 0u);
+    }
+    {
+        const ScopedEnv required("LIDAR_REFINE_REQUIRE_OPENCL", "1");
+        EXPECT_TRUE(opencl_required(absent));
+        EXPECT_THROW(make_auto_backend(absent), NoDeviceError);
+    }
+    {
+        const ScopedEnv not_required("LIDAR_REFINE_REQUIRE_OPENCL", "0");
+        OpenClOptions required = absent;
+        required.require = true;
+        EXPECT_THROW(make_auto_backend(required), NoDeviceError);
+    }
+    set_log_sink(nullptr);
+    EXPECT_EQ(warnings.size(), 1u);
+}
+
+TEST(OpenClKernels, SourcesHaveTheirIncludesExpanded) {
+    const std::string source = opencl::kernel_source("normal_estimation.cl");
+    EXPECT_FALSE(contains(source, "#include"));
+    EXPECT_TRUE(contains(source, "#define LR_JACOBI_MAX_SWEEPS"));  // shared_types.h
+    EXPECT_TRUE(contains(source, "lr_eigen_symmetric3"));           // eigen3.clh
+    EXPECT_TRUE(contains(source, "__kernel void normal_estimation("));
+    // After an included header, line numbers refer to the including file again.
+    EXPECT_TRUE(contains(source, "\"normal_estimation.cl\"\n"));
+    try {
+        opencl::kernel_source("missing.cl");
+        FAIL() << "expected an Error";
+    } catch (const Error& e) {
+        EXPECT_TRUE(contains(e.what(), "'missing.cl'")) << e.what();
+    }
+}
+
+TEST(OpenClKernels, ABuildFailureCarriesTheCompilerLog) {
+    const opencl::DeviceEntry entry = opencl::find_device(OpenClOptions{});
+    const opencl::DeviceContext context(entry);
+    const std::string broken =
+        "#line 1 \"broken.cl\"\n__kernel void broken(__global float* x) {\n    x[0] = ;\n}\n";
+    try {
+        context.build("broken", broken, "");
+        FAIL() << "expected KernelBuildError";
+    } catch (const KernelBuildError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("opencl: kernel 'broken' failed to build", 0), 0u);
+        // The #line marker makes the statement on the third line of the text line 2 of
+        // broken.cl, as it is in a kernel file.
+        EXPECT_TRUE(contains(e.log(), "broken.cl:2")) << e.log();
+        EXPECT_TRUE(contains(e.what(), e.log()));
+    }
+    EXPECT_THROW(context.build("normal_estimation", opencl::kernel_source("normal_estimation.cl"),
+                               "-no-such-flag"),
+                 KernelBuildError);
+}
+
+// LIDAR_REFINE_KERNEL_DIR replaces the embedded sources: a broken copy of a kernel reports its
+// own file and line through the cache's build path.
+TEST(OpenClKernels, AKernelDirectoryOverridesTheEmbeddedSources) {
+    testing::TempDir dir("opencl_kernel_dir");
+    std::ofstream(dir.file("normal_estimation.cl"))
+        << "/* broken on purpose */\n\n__kernel void normals( {\n";
+    const ScopedEnv env("LIDAR_REFINE_KERNEL_DIR", dir.path().c_str());
+    opencl::DeviceContext context(opencl::find_device(OpenClOptions{}));
+    try {
+        context.program("normal_estimation", "");
+        FAIL() << "expected KernelBuildError";
+    } catch (const KernelBuildError& e) {
+        EXPECT_TRUE(contains(e.log(), "normal_estimation.cl:3")) << e.log();
+    }
+    EXPECT_EQ(context.build_count(), 0u);
+}
+
+TEST(OpenClKernels, ProgramsAreBuiltOncePerKernelAndOptions) {
+    opencl::DeviceContext context(opencl::find_device(OpenClOptions{}));
+    const cl_program first = context.program("normal_smoothing", "");
+    EXPECT_EQ(context.program("normal_smoothing", ""), first);
+    EXPECT_EQ(context.build_count(), 1u);
+    const cl_program other = context.program("normal_smoothing", "-DLR_TEST_OPTION=1");
+    EXPECT_NE(other, first);
+    EXPECT_EQ(context.build_count(), 2u);
+    // Backends on one device share its context, hence its cache.
+    const opencl::Session a{OpenClOptions{}};
+    const opencl::Session b{OpenClOptions{}};
+    EXPECT_EQ(&a.device(), &b.device());
+    EXPECT_NE(a.queue(), b.queue());
+}
+
+TEST(OpenClKernels, AWorkGroupSizeAboveTheLimitIsAClearError) {
+    OpenClOptions options;
+    options.work_group_size = std::size_t{1} << 24;
+    try {
+        opencl::Session session(options);
+        session.kernel("normal_estimation");
+        FAIL() << "expected InvalidParameter";
+    } catch (const InvalidParameter& e) {
+        EXPECT_TRUE(contains(e.what(), std::to_string(options.work_group_size))) << e.what();
+        EXPECT_TRUE(contains(e.what(), "work-group size")) << e.what();
+    }
+}
+
+// common.clh's polynomial atan2 (used by the boundary kernel instead of the library call) against
+// std::atan2 on the float inputs, around the whole circle and near the octant seams.
+TEST(OpenClKernels, TheAtan2HelperIsAccurateToFloatResolution) {
+    opencl::Session session{OpenClOptions{}};
+    const std::string source = opencl::kernel_source("common.clh") +
+                               "__kernel void angles(__global const float* y, __global const "
+                               "float* x, __global float* out) {\n"
+                               "    const int i = get_global_id(0);\n"
+                               "    out[i] = lr_atan2(y[i], x[i]);\n}\n";
+    const opencl::ProgramHandle program = session.device().build("angles", source, "");
+    cl_int code = CL_SUCCESS;
+    const opencl::KernelHandle kernel(clCreateKernel(program.get(), "angles", &code));
+    ASSERT_EQ(code, CL_SUCCESS);
+    std::vector<float> ys, xs;
+    for (int k = 0; k < 64 * 1024; ++k) {
+        const double angle = -3.14159265358979 + 6.28318530717958 * k / (64.0 * 1024.0);
+        const double radius = 0.01 + (k % 97) * 0.37;
+        ys.push_back(static_cast<float>(radius * std::sin(angle)));
+        xs.push_back(static_cast<float>(radius * std::cos(angle)));
+    }
+    for (const float v : {0.0f, 1.0f, -1.0f, 1e-30f, -1e-30f}) {
+        ys.push_back(v);
+        xs.push_back(-1.0f);
+        ys.push_back(1.0f);
+        xs.push_back(v);
+    }
+    const std::size_t n = ys.size();  // a multiple of the work-group size
+    opencl::Buffer<float> y(session.context()), x(session.context()), out(session.context());
+    y.upload(session.queue(), ys);
+    x.upload(session.queue(), xs);
+    out.resize(session.queue(), n + 64);
+    opencl::KernelArgs(kernel.get()).buffer(y).buffer(x).buffer(out);
+    session.enqueue(kernel.get(), n);
+    const std::vector<float> result = out.download(session.queue());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double expected = std::atan2(static_cast<double>(ys[i]), static_cast<double>(xs[i]));
+        double error = std::abs(result[i] - expected);
+        error = std::min(error, std::abs(error - 6.28318530717958647692));  // +pi vs -pi
+        worst = std::max(worst, error);
+    }
+    EXPECT_LT(worst, 4e-7);  // common.clh: 2 float ulps of pi
+    EXPECT_GT(worst, 0.0);   // a polynomial, not the library: not exact everywhere
+}
+
+TEST(OpenClBuffers, FieldsKeepTheirPointsWhenGrowingByAppends) {
+    opencl::Session session{OpenClOptions{}};
+    opencl::PointField field(session.context(), 3);
+    std::vector<float> first{1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f};  // 2 points, component-major
+    field.upload(session.queue(), first, 2);
+    std::vector<float> expected_x{1.0f, 2.0f}, expected_y{3.0f, 4.0f}, expected_z{5.0f, 6.0f};
+    for (int round = 0; round < 6; ++round) {
+        const std::size_t count = 100u << round;
+        std::vector<float> more(3 * count);
+        std::iota(more.begin(), more.end(), static_cast<float>(10 * round));
+        field.append(session.queue(), more, count);
+        expected_x.insert(expected_x.end(), more.begin(), more.begin() + count);
+        expected_y.insert(expected_y.end(), more.begin() + count, more.begin() + 2 * count);
+        expected_z.insert(expected_z.end(), more.begin() + 2 * count, more.end());
+    }
+    ASSERT_EQ(field.size(), expected_x.size());
+    EXPECT_GE(static_cast<std::size_t>(field.stride()), field.size());
+    std::vector<float> expected = expected_x;
+    expected.insert(expected.end(), expected_y.begin(), expected_y.end());
+    expected.insert(expected.end(), expected_z.begin(), expected_z.end());
+    EXPECT_EQ(field.download(session.queue()), expected);
+}
+
+TEST(OpenClBackendInput, MalformedListsAndSizesAreInputErrors) {
+    Backend& backend = testing::shared_opencl_backend();
+    const std::vector<Eigen::Vector3d> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    NeighbourLists lists;
+    lists.offsets = {0, 1, 2, 3};
+    lists.indices = {1, 7, 0};  // row 1 names a point that does not exist
+    std::vector<Eigen::Vector3d> out;
+    try {
+        passes_of(backend).estimate_normals(positions, lists, out);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_TRUE(contains(e.what(), "row 1")) << e.what();
+    }
+    lists.indices = {1, 2, 0};
+    const std::vector<Eigen::Vector3d> two_normals(2, Eigen::Vector3d::UnitZ());
+    EXPECT_THROW(passes_of(backend).smooth_normals(positions, two_normals, lists,
+                                                   NormalSmoothingParams{}, out),
+                 InputError);
+    NeighbourLists short_lists;
+    short_lists.offsets = {0, 1};
+    short_lists.indices = {1};
+    EXPECT_THROW(passes_of(backend).estimate_normals(positions, short_lists, out), InputError);
+}
+
+TEST(OpenClBackendInput, AnEmptyCloudGivesEmptyResults) {
+    Backend& backend = testing::shared_opencl_backend();
+    std::vector<Eigen::Vector3d> out{{1, 2, 3}};
+    passes_of(backend).estimate_normals({}, NeighbourLists{}, out);
+    EXPECT_TRUE(out.empty());
+    BoundaryDetection detection;
+    BoundaryParams params;
+    params.radius = 1.0;
+    params.height_tolerance = 1.0;
+    passes_of(backend).detect_boundary({}, {}, NeighbourLists{}, params, detection);
+    EXPECT_TRUE(detection.flags.empty());
+}
+
+}  // namespace
+}  // namespace lidar_refine

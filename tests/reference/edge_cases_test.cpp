@@ -1,0 +1,129 @@
+// Degenerate inputs: defined results, finite numbers, no crash.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/refine.hpp"
+#include "support/reference_fixtures.hpp"
+
+namespace lidar_refine {
+namespace {
+
+SmoothingReport smooth(PointCloud& cloud) {
+    auto backend = make_reference_backend();
+    return refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
+        .smoothing;
+}
+
+void expect_finite(const PointCloud& cloud) {
+    ASSERT_EQ(cloud.normals.size(), cloud.size());
+    ASSERT_EQ(cloud.labels.size(), cloud.size());
+    ASSERT_EQ(cloud.roof_blocks.size(), cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        EXPECT_TRUE(cloud.positions[i].allFinite()) << "position " << i;
+        EXPECT_TRUE(cloud.normals[i].allFinite()) << "normal " << i;
+        EXPECT_NEAR(cloud.normals[i].norm(), 1.0, 1e-9) << "normal " << i;
+    }
+}
+
+TEST(EdgeCasesTest, EmptyCloud) {
+    PointCloud cloud;
+    const SmoothingReport report = smooth(cloud);
+    EXPECT_EQ(report.point_count, 0u);
+    EXPECT_EQ(report.spacing, 0.0);
+    EXPECT_EQ(report.boundary_points, 0u);
+    EXPECT_EQ(report.roof_blocks, 0u);
+    EXPECT_TRUE(cloud.labels.empty());
+}
+
+// One point: no spacing, so nothing is smoothed; it is a boundary point (D5) with an upward
+// normal.
+TEST(EdgeCasesTest, OnePoint) {
+    PointCloud cloud;
+    cloud.positions.emplace_back(1.0, 2.0, 3.0);
+    const SmoothingReport report = smooth(cloud);
+    expect_finite(cloud);
+    EXPECT_EQ(report.spacing, 0.0);
+    EXPECT_EQ(cloud.positions[0], Eigen::Vector3d(1.0, 2.0, 3.0));
+    EXPECT_EQ(cloud.normals[0], Eigen::Vector3d::UnitZ());
+    EXPECT_EQ(cloud.labels[0], PointLabel::kBoundary);
+    EXPECT_TRUE(report.normals_estimated);
+}
+
+// Two points 0.7 m apart: s = 0.7 (points on an axis-aligned line), both boundary (D5), normal
+// perpendicular to the line and closest to +z, positions unchanged (each sees one neighbour,
+// its projection leaves the point where it is).
+TEST(EdgeCasesTest, TwoPoints) {
+    PointCloud cloud;
+    cloud.positions = {{0.0, 0.0, 0.0}, {0.7, 0.0, 0.0}};
+    const SmoothingReport report = smooth(cloud);
+    expect_finite(cloud);
+    EXPECT_NEAR(report.spacing, 0.7, 1e-12);
+    EXPECT_EQ(report.boundary_points, 2u);
+    EXPECT_EQ(report.roof_blocks, 1u);
+    for (const auto& n : cloud.normals) EXPECT_NEAR(n.z(), 1.0, 1e-12);
+    EXPECT_TRUE(cloud.positions[0].isApprox(Eigen::Vector3d(0.0, 0.0, 0.0), 1e-12));
+    EXPECT_NEAR(cloud.positions[1].x(), 0.7, 1e-12);
+}
+
+// Points on a sloping line (a wire, a single scan line): finite results, every point a boundary
+// point (all neighbours lie in two opposite directions: gap pi).
+TEST(EdgeCasesTest, CollinearPoints) {
+    PointCloud cloud;
+    for (int i = 0; i < 60; ++i) cloud.positions.emplace_back(0.4 * i, 0.3 * i, 0.1 * i);
+    const SmoothingReport report = smooth(cloud);
+    expect_finite(cloud);
+    EXPECT_GT(report.spacing, 0.0);
+    EXPECT_EQ(report.boundary_points, cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const double t = static_cast<double>(i);
+        const Eigen::Vector3d start(0.4 * t, 0.3 * t, 0.1 * t);
+        EXPECT_LT((cloud.positions[i] - start).norm(), 0.5) << "point " << i;
+    }
+}
+
+// Every point five times: duplicates are reported, the spacing is that of the distinct points,
+// and nothing becomes NaN (coincident neighbours have no direction and are skipped).
+TEST(EdgeCasesTest, ManyExactDuplicates) {
+    PointCloud grid = testing::grid_cloud(20, 20, 0.5);
+    PointCloud cloud;
+    for (int copy = 0; copy < 5; ++copy) {
+        cloud.positions.insert(cloud.positions.end(), grid.positions.begin(), grid.positions.end());
+    }
+    const SmoothingReport report = smooth(cloud);
+    expect_finite(cloud);
+    EXPECT_EQ(report.duplicates, 4u * grid.size());
+    PointCloud single = grid;
+    const SmoothingReport reference = smooth(single);
+    EXPECT_DOUBLE_EQ(report.spacing, reference.spacing);
+    // Copies of a point end identical: same neighbourhood, same computation.
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        EXPECT_EQ(cloud.labels[i], cloud.labels[i + grid.size()]);
+        EXPECT_LE((cloud.positions[i] - cloud.positions[i + grid.size()]).norm(), 1e-12);
+    }
+
+    PointCloud stacked;
+    stacked.positions.assign(50, Eigen::Vector3d(4.0, 5.0, 6.0));
+    const SmoothingReport same = smooth(stacked);
+    expect_finite(stacked);
+    EXPECT_EQ(same.spacing, 0.0);
+    EXPECT_EQ(same.duplicates, 49u);
+}
+
+TEST(EdgeCasesTest, BadInputIsRejectedWithAClearMessage) {
+    PointCloud cloud = testing::grid_cloud(5, 5, 1.0);
+    cloud.positions[3].x() = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(smooth(cloud), InputError);
+    PointCloud ok = testing::grid_cloud(5, 5, 1.0);
+    RefineParams params;
+    params.boundary.theta_c_deg = -5.0;
+    auto backend = make_reference_backend();
+    EXPECT_THROW(refine_point_cloud(ok, params, *backend, RefineSteps::smoothing_only()).smoothing,
+                 InvalidParameter);
+}
+
+}  // namespace
+}  // namespace lidar_refine
