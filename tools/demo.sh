@@ -4,8 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
+# Only the tool: tools/test.sh turns the tests back on in the same build/ when it runs.
 BUILD_DIR=build bash tools/build.sh -DLIDAR_REFINE_BUILD_TESTS=OFF -DLIDAR_REFINE_BUILD_BENCHMARKS=OFF \
-    >/dev/null
+    -DLIDAR_REFINE_BUILD_TOOLS=OFF >/dev/null
 mkdir -p demo
 tool=build/lidar-refine
 "$tool" synth two-blocks demo/building.las --sampling scanlines --noise 0.05 --seed 7 \

@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything with warnings as errors and runs the whole test
 # suite with ctest. `--sanitize` builds with AddressSanitizer and UndefinedBehaviorSanitizer into
-# build-asan and runs every test but the OpenCL ones (PoCL is unreliable under ASan).
+# build-asan and runs every test but the OpenCL ones (PoCL is unreliable under ASan) and the
+# installed-package test. `--without-opencl` builds the serial library alone into
+# build-no-opencl (LIDAR_REFINE_WITH_OPENCL=OFF) and runs its suite.
+#
+# The test and benchmark options are always passed explicitly: build/ is shared with
+# tools/demo.sh, which configures it without tests, and a cached OFF must never turn this into a
+# run of no test (ctest --no-tests=error makes that an error too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -9,10 +15,21 @@ jobs=${JOBS:-$(nproc)}
 if [ "${1:-}" = "--sanitize" ]; then
     BUILD_DIR=build-asan bash tools/build.sh -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DLIDAR_REFINE_WERROR=ON -DLIDAR_REFINE_SANITIZER=address,undefined \
-        -DLIDAR_REFINE_BUILD_BENCHMARKS=OFF
+        -DLIDAR_REFINE_BUILD_TESTS=ON -DLIDAR_REFINE_BUILD_BENCHMARKS=OFF \
+        -DLIDAR_REFINE_BUILD_TOOLS=OFF
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "opencl|slow"
+        ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" \
+        -LE "opencl|slow|install"
+elif [ "${1:-}" = "--without-opencl" ]; then
+    BUILD_DIR=build-no-opencl bash tools/build.sh -DLIDAR_REFINE_WERROR=ON \
+        -DLIDAR_REFINE_WITH_OPENCL=OFF -DLIDAR_REFINE_BUILD_TESTS=ON \
+        -DLIDAR_REFINE_BUILD_BENCHMARKS=OFF -DLIDAR_REFINE_BUILD_TOOLS=OFF
+    # No device exists in this build, so "OpenCL required" could only fail: the suite checks
+    # that --backend opencl is refused with a clear error instead.
+    LIDAR_REFINE_REQUIRE_OPENCL=0 ctest --test-dir build-no-opencl --output-on-failure \
+        --no-tests=error -j "$jobs"
 else
-    BUILD_DIR=build bash tools/build.sh -DLIDAR_REFINE_WERROR=ON
-    ctest --test-dir build --output-on-failure -j "$jobs"
+    BUILD_DIR=build bash tools/build.sh -DLIDAR_REFINE_WERROR=ON -DLIDAR_REFINE_BUILD_TESTS=ON \
+        -DLIDAR_REFINE_BUILD_BENCHMARKS=ON -DLIDAR_REFINE_BUILD_TOOLS=ON
+    ctest --test-dir build --output-on-failure --no-tests=error -j "$jobs"
 fi

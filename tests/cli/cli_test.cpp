@@ -190,3 +190,31 @@ TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
 
 }  // namespace
 }  // namespace lidar_refine
+
+namespace lidar_refine {
+namespace {
+
+// Which backend a user gets, in a build with or without the OpenCL engine.
+TEST(Cli, BackendChoiceMatchesTheBuild) {
+    testing::TempDir dir("cli_backend_choice");
+    ASSERT_EQ(testing::run_cli("synth plane " + dir.file("p.ply") + " --seed 2").exit_code, 0);
+    const std::string refine = "refine " + dir.file("p.ply") + " " + dir.file("o.ply") +
+                               " --steps smooth --quiet --backend ";
+    const auto serial = testing::run_cli(refine + "serial");
+    EXPECT_EQ(serial.exit_code, 0) << serial.err;
+    if (LIDAR_REFINE_WITH_OPENCL) return;  // the OpenCL tests cover the engine's choice
+    std::filesystem::remove(dir.file("o.ply"));
+    const auto opencl = testing::run_cli(refine + "opencl");
+    EXPECT_EQ(opencl.exit_code, 1) << opencl.err;
+    EXPECT_NE(opencl.err.find("LIDAR_REFINE_WITH_OPENCL=OFF"), std::string::npos) << opencl.err;
+    EXPECT_FALSE(testing::file_exists(dir.file("o.ply")));
+    const auto fallback = testing::run_cli(refine + "auto", "LIDAR_REFINE_REQUIRE_OPENCL=0");
+    EXPECT_EQ(fallback.exit_code, 0) << fallback.err;
+    EXPECT_NE(fallback.err.find("using the serial reference backend"), std::string::npos)
+        << fallback.err;
+    const auto devices = testing::run_cli("devices");
+    EXPECT_NE(devices.out.find("no OpenCL device"), std::string::npos) << devices.out;
+}
+
+}  // namespace
+}  // namespace lidar_refine
