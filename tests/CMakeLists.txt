@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-set(support_sources support/cli_runner.cpp support/io_fixtures.cpp support/las_fixtures.cpp
+set(support_sources support/backend_params.cpp support/cli_runner.cpp support/io_fixtures.cpp
+                    support/las_fixtures.cpp
                     support/reference_fixtures.cpp support/upsampling_fixtures.cpp)
 if(LIDAR_REFINE_WITH_OPENCL)
     list(APPEND support_sources support/opencl_fixtures.cpp)

@@ -8,11 +8,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
+
 namespace lidar_refine::synth {
 namespace {
 
 constexpr double kEdgeTolerance = 1e-9;  // metres: points this close to an edge are on it
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Whether p lies strictly inside a hole other than holes[skip]: a point computed on a circle

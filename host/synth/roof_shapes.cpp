@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
+
 namespace lidar_refine::synth {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double rise_per_metre(double pitch_degrees) { return std::tan(pitch_degrees * kPi / 180.0); }
 

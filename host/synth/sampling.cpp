@@ -7,13 +7,13 @@
 #include <numeric>
 #include <string>
 
+#include "core/constants.hpp"
 #include "lidar_refine/error.hpp"
 #include "synth/roof_shapes.hpp"
 
 namespace lidar_refine::synth {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kScanlineDegrees = 7.0;  // keeps scan lines off the grid axes
 constexpr int kJitterTries = 8;
 constexpr int kHoleAttempts = 2000;

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.hpp"
+
 namespace lidar_refine::synth {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
-
 Eigen::Vector2d xy_of(const Eigen::Vector3d& p) { return {p.x(), p.y()}; }
 
 std::size_t steps_for(double length, double step) {

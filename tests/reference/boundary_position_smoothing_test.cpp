@@ -8,6 +8,7 @@
 
 #include "lidar_refine/refine.hpp"
 #include "pipeline/compute_backend.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -50,13 +51,15 @@ EdgeScores score_edges(const SyntheticScene& scene, const PointCloud& smoothed) 
 
 double reduction(double before, double after) { return 1.0 - after / before; }
 
+class BoundarySmoothingTest : public testing::BackendTest {};
+
 // The reduction of the boundary points' mean distance to the outline, on the straight edge and
 // on the curved hole. Measured with the defaults (seeds 3, 4): 50% noise: edge 32-33%, hole
 // 10-14%; 100% noise: edge 17-22%, hole 6-11%. The issue asks for 30% everywhere; the hole's
 // first sample ring lies on average 0.16 m (0.3 s) from the true circle, on the roof side,
 // even without noise, which no smoothing that keeps points on the sampled roof removes
 // (docs/results.md).
-TEST(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
+TEST_P(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
     struct Case {
         double fraction;
         std::uint64_t seed;
@@ -68,9 +71,8 @@ TEST(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
                      std::to_string(c.seed));
         const SyntheticScene scene = figure9(c.fraction, c.seed);
         PointCloud cloud = scene.cloud;
-        auto backend = make_reference_backend();
-        refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
-            .smoothing;
+        Backend& backend = this->backend();
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
         const EdgeScores e = score_edges(scene, cloud);
         ASSERT_GT(e.outer, 50u);
         ASSERT_GT(e.hole, 40u);
@@ -92,7 +94,7 @@ TEST(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
 // Interior points in the way of a moving boundary point (within |v_b| of it and ahead of it
 // along v_b) would end up behind the moved point, outside the boundary (paper Fig. 5). With the
 // follow-up none does; without it some do at 100% noise.
-TEST(BoundarySmoothingTest, NoInteriorPointEndsOutsideTheSmoothedBoundary) {
+TEST_P(BoundarySmoothingTest, NoInteriorPointEndsOutsideTheSmoothedBoundary) {
     for (const std::uint64_t seed : {3u, 4u, 5u}) {
         SCOPED_TRACE("square-hole, noise 100% RMS, seed " + std::to_string(seed));
         const SyntheticScene scene = figure9(1.0, seed);
@@ -101,10 +103,10 @@ TEST(BoundarySmoothingTest, NoInteriorPointEndsOutsideTheSmoothedBoundary) {
             RefineParams params;
             params.boundary_position_smoothing.iterations = 0;
             PointCloud cloud = scene.cloud;
-            auto backend = make_reference_backend();
+            Backend& backend = this->backend();
             std::vector<Eigen::Vector3d> directions;
             const SmoothingReport report =
-                refine_point_cloud(cloud, params, *backend, RefineSteps::smoothing_only(), {},
+                refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only(), {},
                                    &directions)
                     .smoothing;
             const RefineParams p = params.resolve(report.spacing);
@@ -113,7 +115,7 @@ TEST(BoundarySmoothingTest, NoInteriorPointEndsOutsideTheSmoothedBoundary) {
             InteriorFollowParams follow_params = p.interior_follow;
             follow_params.enabled = follow;
             const PointCloud before = cloud;
-            smooth_boundary_positions(cloud, directions, one, follow_params, *backend);
+            smooth_boundary_positions(cloud, directions, one, follow_params, backend);
             for (std::size_t b = 0; b < cloud.size(); ++b) {
                 if (!is_boundary(cloud.labels[b])) continue;
                 const Eigen::Vector3d v = cloud.positions[b] - before.positions[b];
@@ -143,7 +145,7 @@ TEST(BoundarySmoothingTest, NoInteriorPointEndsOutsideTheSmoothedBoundary) {
 // by v. q2 = (0.1, 0, 0) lies behind b (<v, q2 - b> < 0): stays. q3 = (-0.5, 0, 0) lies farther
 // than |v|: stays. Point 4 is a boundary point that does not move (|v| = 0 pushes nothing);
 // q5 = (-0.05, 1.0, 0) is 1.0 from point 0, farther than |v|: stays.
-TEST(BoundarySmoothingTest, FollowUpMovesExactlyThePointsInTheWay) {
+TEST_P(BoundarySmoothingTest, FollowUpMovesExactlyThePointsInTheWay) {
     const std::vector<Eigen::Vector3d> before = {{0.0, 0.0, 0.0}, {-0.1, 0.05, 0.0},
                                                  {0.1, 0.0, 0.0}, {-0.5, 0.0, 0.0},
                                                  {0.0, 1.0, 0.0}, {-0.05, 1.0, 0.0}};
@@ -152,10 +154,10 @@ TEST(BoundarySmoothingTest, FollowUpMovesExactlyThePointsInTheWay) {
     NeighbourLists lists;  // interior points list boundary points 0 and 4 by distance
     lists.offsets = {0, 0, 2, 4, 6, 6, 8};
     lists.indices = {0, 4, 0, 4, 0, 4, 4, 0};
-    auto backend = make_reference_backend();
+    Backend& backend = this->backend();
     std::vector<Eigen::Vector3d> out;
     std::vector<std::uint8_t> followed;
-    passes_of(*backend).follow_interior(before, after, lists, out, followed);
+    passes_of(backend).follow_interior(before, after, lists, out, followed);
     EXPECT_EQ(followed, (std::vector<std::uint8_t>{0, 1, 0, 0, 0, 0}));
     EXPECT_TRUE(out[1].isApprox(Eigen::Vector3d(-0.4, 0.05, 0.0)));
     for (const std::size_t i : {0u, 2u, 3u, 4u, 5u}) EXPECT_EQ(out[i], after[i]);
@@ -163,17 +165,17 @@ TEST(BoundarySmoothingTest, FollowUpMovesExactlyThePointsInTheWay) {
 
 // Boundary directions: along the edge of a clean grid, the principal axis of the 8 nearest
 // boundary points is the edge direction exactly; direction smoothing keeps it.
-TEST(BoundarySmoothingTest, DirectionsFollowStraightEdges) {
+TEST_P(BoundarySmoothingTest, DirectionsFollowStraightEdges) {
     PointCloud cloud = testing::grid_cloud(20, 20, 0.5);
     const RefineParams p = RefineParams{}.resolve(0.5);
-    auto backend = make_reference_backend();
-    estimate_normals(cloud, p.normals, *backend);
+    Backend& backend = this->backend();
+    estimate_normals(cloud, p.normals, backend);
     compute_roof_blocks(cloud, p.boundary);
-    detect_boundary(cloud, p.boundary, *backend);
+    detect_boundary(cloud, p.boundary, backend);
     const std::vector<Eigen::Vector3d> estimated =
-        estimate_boundary_directions(cloud, p.boundary_direction, *backend);
+        estimate_boundary_directions(cloud, p.boundary_direction, backend);
     std::vector<Eigen::Vector3d> d = estimated;
-    smooth_boundary_directions(cloud, d, p.boundary_direction_smoothing, *backend);
+    smooth_boundary_directions(cloud, d, p.boundary_direction_smoothing, backend);
     std::size_t checked = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         const Eigen::Vector3d& q = cloud.positions[i];
@@ -181,7 +183,7 @@ TEST(BoundarySmoothingTest, DirectionsFollowStraightEdges) {
             EXPECT_EQ(d[i], Eigen::Vector3d::Zero());
             continue;
         }
-        EXPECT_NEAR(d[i].norm(), 1.0, 1e-12);
+        EXPECT_NEAR(d[i].norm(), 1.0, tolerance(1e-12));
         const bool x_edge = q.y() < 1e-9 || q.y() > 9.5 - 1e-9;
         const bool y_edge = q.x() < 1e-9 || q.x() > 9.5 - 1e-9;
         if (x_edge == y_edge) continue;  // corners
@@ -198,7 +200,7 @@ TEST(BoundarySmoothingTest, DirectionsFollowStraightEdges) {
     EXPECT_GT(checked, 30u);
     // Smoothing a clean grid's boundary moves no edge point (corners round off slightly).
     PointCloud moved = cloud;
-    smooth_boundary_positions(moved, d, p.boundary_position_smoothing, p.interior_follow, *backend);
+    smooth_boundary_positions(moved, d, p.boundary_position_smoothing, p.interior_follow, backend);
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         const Eigen::Vector3d& q = cloud.positions[i];
         if (std::min(std::min(q.x(), 9.5 - q.x()), std::min(q.y(), 9.5 - q.y())) > 1e-9) {
@@ -208,6 +210,8 @@ TEST(BoundarySmoothingTest, DirectionsFollowStraightEdges) {
         }
     }
 }
+
+INSTANTIATE_BACKEND_TESTS(BoundarySmoothingTest);
 
 }  // namespace
 }  // namespace lidar_refine

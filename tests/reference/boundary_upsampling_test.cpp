@@ -9,6 +9,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "support/upsampling_fixtures.hpp"
 
@@ -46,13 +47,15 @@ std::vector<double> boundary_xs(const PointCloud& cloud, double y, double tolera
     return xs;
 }
 
+class BoundaryUpsampling : public testing::BackendTest {};
+
 double widest_step(const std::vector<double>& xs) {
     double widest = 0.0;
     for (std::size_t k = 1; k < xs.size(); ++k) widest = std::max(widest, xs[k] - xs[k - 1]);
     return widest;
 }
 
-TEST(BoundaryUpsampling, GapsOfThreeGammaCloseToGammaOnTheLine) {
+TEST_P(BoundaryUpsampling, GapsOfThreeGammaCloseToGammaOnTheLine) {
     std::vector<Eigen::Vector3d> directions;
     // The boundary row wobbles by +-0.05 s, so the projector has a line to average onto.
     PointCloud cloud = testing::labelled_grid(
@@ -66,8 +69,7 @@ TEST(BoundaryUpsampling, GapsOfThreeGammaCloseToGammaOnTheLine) {
     }
     const std::size_t before = cloud.size();
     ASSERT_NEAR(widest_step(boundary_xs(cloud, 0.0, 0.1 * kGamma)), 3.0 * kGamma, 1e-9);
-    const UpsamplingReport report =
-        upsample_boundary(cloud, directions, resolved(4.0), *make_reference_backend());
+    const UpsamplingReport report = upsample_boundary(cloud, directions, resolved(4.0), backend());
 
     ASSERT_EQ(directions.size(), cloud.size());
     EXPECT_EQ(report.inserted, 8u);  // 4 gaps, one point from each side
@@ -88,13 +90,12 @@ TEST(BoundaryUpsampling, GapsOfThreeGammaCloseToGammaOnTheLine) {
 
 // With gamma_max = 2 gamma an end point 3 gamma away is out of reach: the gaps stay (the
 // rule never bridges farther than gamma_max).
-TEST(BoundaryUpsampling, GapsWiderThanGammaMaxStayOpen) {
+TEST_P(BoundaryUpsampling, GapsWiderThanGammaMaxStayOpen) {
     std::vector<Eigen::Vector3d> directions;
     PointCloud cloud = testing::labelled_grid(
         kColumns, 6, kStep, [](double x, double y) { return y > 0.0 || !in_gap(x); },
         [](double, double y) { return y == 0.0; }, directions);
-    const UpsamplingReport report =
-        upsample_boundary(cloud, directions, resolved(2.0), *make_reference_backend());
+    const UpsamplingReport report = upsample_boundary(cloud, directions, resolved(2.0), backend());
     EXPECT_EQ(report.inserted, 0u);
     EXPECT_EQ(report.skipped_gaps, 10u);  // 4 gaps from each side, and the row's two ends
 }
@@ -102,7 +103,7 @@ TEST(BoundaryUpsampling, GapsWiderThanGammaMaxStayOpen) {
 // Only boundary points of the same roof block count: a second block's boundary running
 // beside the first (0.3 gamma away in x-y, 0.8 gamma higher: within gamma in 3D) neither hides
 // its gaps nor serves as end point.
-TEST(BoundaryUpsampling, UsesSameBlockBoundaryPointsOnly) {
+TEST_P(BoundaryUpsampling, UsesSameBlockBoundaryPointsOnly) {
     std::vector<Eigen::Vector3d> directions;
     PointCloud cloud = testing::labelled_grid(
         kColumns, 1, kStep, [](double x, double) { return !in_gap(x); },
@@ -116,8 +117,7 @@ TEST(BoundaryUpsampling, UsesSameBlockBoundaryPointsOnly) {
         directions.push_back(Eigen::Vector3d::UnitX());
     }
     cloud.original_count = cloud.size();
-    const UpsamplingReport report =
-        upsample_boundary(cloud, directions, resolved(4.0), *make_reference_backend());
+    const UpsamplingReport report = upsample_boundary(cloud, directions, resolved(4.0), backend());
     EXPECT_EQ(report.inserted, 8u);
     std::vector<double> xs;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -132,17 +132,17 @@ TEST(BoundaryUpsampling, UsesSameBlockBoundaryPointsOnly) {
     EXPECT_LE(widest_step(xs), kGamma + 1e-9);
 }
 
-TEST(BoundaryUpsampling, NeedsRoofBlocksAndMatchingDirections) {
+TEST_P(BoundaryUpsampling, NeedsRoofBlocksAndMatchingDirections) {
     std::vector<Eigen::Vector3d> directions;
     PointCloud cloud = testing::labelled_grid(
         5, 5, kStep, {}, [](double, double y) { return y == 0.0; }, directions);
     std::vector<Eigen::Vector3d> too_many(cloud.size() + 1, Eigen::Vector3d::UnitX());
-    EXPECT_THROW(upsample_boundary(cloud, too_many, resolved(4.0), *make_reference_backend()),
-                 InputError);
+    EXPECT_THROW(upsample_boundary(cloud, too_many, resolved(4.0), backend()), InputError);
     cloud.roof_blocks.clear();
-    EXPECT_THROW(upsample_boundary(cloud, directions, resolved(4.0), *make_reference_backend()),
-                 InputError);
+    EXPECT_THROW(upsample_boundary(cloud, directions, resolved(4.0), backend()), InputError);
 }
+
+INSTANTIATE_BACKEND_TESTS(BoundaryUpsampling);
 
 }  // namespace
 }  // namespace lidar_refine

@@ -7,31 +7,33 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 
 namespace lidar_refine {
 namespace {
 
-SmoothingReport smooth(PointCloud& cloud) {
-    auto backend = make_reference_backend();
-    return refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
+SmoothingReport smooth(PointCloud& cloud, Backend& backend) {
+    return refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only())
         .smoothing;
 }
 
-void expect_finite(const PointCloud& cloud) {
+class EdgeCasesTest : public testing::BackendTest {};
+
+void expect_finite(const PointCloud& cloud, double unit_tolerance) {
     ASSERT_EQ(cloud.normals.size(), cloud.size());
     ASSERT_EQ(cloud.labels.size(), cloud.size());
     ASSERT_EQ(cloud.roof_blocks.size(), cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         EXPECT_TRUE(cloud.positions[i].allFinite()) << "position " << i;
         EXPECT_TRUE(cloud.normals[i].allFinite()) << "normal " << i;
-        EXPECT_NEAR(cloud.normals[i].norm(), 1.0, 1e-9) << "normal " << i;
+        EXPECT_NEAR(cloud.normals[i].norm(), 1.0, unit_tolerance) << "normal " << i;
     }
 }
 
-TEST(EdgeCasesTest, EmptyCloud) {
+TEST_P(EdgeCasesTest, EmptyCloud) {
     PointCloud cloud;
-    const SmoothingReport report = smooth(cloud);
+    const SmoothingReport report = smooth(cloud, backend());
     EXPECT_EQ(report.point_count, 0u);
     EXPECT_EQ(report.spacing, 0.0);
     EXPECT_EQ(report.boundary_points, 0u);
@@ -41,11 +43,11 @@ TEST(EdgeCasesTest, EmptyCloud) {
 
 // One point: no spacing, so nothing is smoothed; it is a boundary point (D5) with an upward
 // normal.
-TEST(EdgeCasesTest, OnePoint) {
+TEST_P(EdgeCasesTest, OnePoint) {
     PointCloud cloud;
     cloud.positions.emplace_back(1.0, 2.0, 3.0);
-    const SmoothingReport report = smooth(cloud);
-    expect_finite(cloud);
+    const SmoothingReport report = smooth(cloud, backend());
+    expect_finite(cloud, tolerance(1e-9));
     EXPECT_EQ(report.spacing, 0.0);
     EXPECT_EQ(cloud.positions[0], Eigen::Vector3d(1.0, 2.0, 3.0));
     EXPECT_EQ(cloud.normals[0], Eigen::Vector3d::UnitZ());
@@ -56,11 +58,11 @@ TEST(EdgeCasesTest, OnePoint) {
 // Two points 0.7 m apart: s = 0.7 (points on an axis-aligned line), both boundary (D5), normal
 // perpendicular to the line and closest to +z, positions unchanged (each sees one neighbour,
 // its projection leaves the point where it is).
-TEST(EdgeCasesTest, TwoPoints) {
+TEST_P(EdgeCasesTest, TwoPoints) {
     PointCloud cloud;
     cloud.positions = {{0.0, 0.0, 0.0}, {0.7, 0.0, 0.0}};
-    const SmoothingReport report = smooth(cloud);
-    expect_finite(cloud);
+    const SmoothingReport report = smooth(cloud, backend());
+    expect_finite(cloud, tolerance(1e-9));
     EXPECT_NEAR(report.spacing, 0.7, 1e-12);
     EXPECT_EQ(report.boundary_points, 2u);
     EXPECT_EQ(report.roof_blocks, 1u);
@@ -71,11 +73,11 @@ TEST(EdgeCasesTest, TwoPoints) {
 
 // Points on a sloping line (a wire, a single scan line): finite results, every point a boundary
 // point (all neighbours lie in two opposite directions: gap pi).
-TEST(EdgeCasesTest, CollinearPoints) {
+TEST_P(EdgeCasesTest, CollinearPoints) {
     PointCloud cloud;
     for (int i = 0; i < 60; ++i) cloud.positions.emplace_back(0.4 * i, 0.3 * i, 0.1 * i);
-    const SmoothingReport report = smooth(cloud);
-    expect_finite(cloud);
+    const SmoothingReport report = smooth(cloud, backend());
+    expect_finite(cloud, tolerance(1e-9));
     EXPECT_GT(report.spacing, 0.0);
     EXPECT_EQ(report.boundary_points, cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -87,17 +89,17 @@ TEST(EdgeCasesTest, CollinearPoints) {
 
 // Every point five times: duplicates are reported, the spacing is that of the distinct points,
 // and nothing becomes NaN (coincident neighbours have no direction and are skipped).
-TEST(EdgeCasesTest, ManyExactDuplicates) {
+TEST_P(EdgeCasesTest, ManyExactDuplicates) {
     PointCloud grid = testing::grid_cloud(20, 20, 0.5);
     PointCloud cloud;
     for (int copy = 0; copy < 5; ++copy) {
         cloud.positions.insert(cloud.positions.end(), grid.positions.begin(), grid.positions.end());
     }
-    const SmoothingReport report = smooth(cloud);
-    expect_finite(cloud);
+    const SmoothingReport report = smooth(cloud, backend());
+    expect_finite(cloud, tolerance(1e-9));
     EXPECT_EQ(report.duplicates, 4u * grid.size());
     PointCloud single = grid;
-    const SmoothingReport reference = smooth(single);
+    const SmoothingReport reference = smooth(single, backend());
     EXPECT_DOUBLE_EQ(report.spacing, reference.spacing);
     // Copies of a point end identical: same neighbourhood, same computation.
     for (std::size_t i = 0; i < grid.size(); ++i) {
@@ -107,23 +109,25 @@ TEST(EdgeCasesTest, ManyExactDuplicates) {
 
     PointCloud stacked;
     stacked.positions.assign(50, Eigen::Vector3d(4.0, 5.0, 6.0));
-    const SmoothingReport same = smooth(stacked);
-    expect_finite(stacked);
+    const SmoothingReport same = smooth(stacked, backend());
+    expect_finite(stacked, tolerance(1e-9));
     EXPECT_EQ(same.spacing, 0.0);
     EXPECT_EQ(same.duplicates, 49u);
 }
 
-TEST(EdgeCasesTest, BadInputIsRejectedWithAClearMessage) {
+TEST_P(EdgeCasesTest, BadInputIsRejectedWithAClearMessage) {
     PointCloud cloud = testing::grid_cloud(5, 5, 1.0);
     cloud.positions[3].x() = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THROW(smooth(cloud), InputError);
+    EXPECT_THROW(smooth(cloud, backend()), InputError);
     PointCloud ok = testing::grid_cloud(5, 5, 1.0);
     RefineParams params;
     params.boundary.theta_c_deg = -5.0;
-    auto backend = make_reference_backend();
-    EXPECT_THROW(refine_point_cloud(ok, params, *backend, RefineSteps::smoothing_only()).smoothing,
+    Backend& backend = this->backend();
+    EXPECT_THROW(refine_point_cloud(ok, params, backend, RefineSteps::smoothing_only()).smoothing,
                  InvalidParameter);
 }
+
+INSTANTIATE_BACKEND_TESTS(EdgeCasesTest);
 
 }  // namespace
 }  // namespace lidar_refine

@@ -8,6 +8,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "support/upsampling_fixtures.hpp"
 #include "synth/synth.hpp"
@@ -25,6 +26,8 @@ struct Bands {
     double far = 0.0;    // the rest of the roof, per m^2
     std::size_t far_count = 0;
 };
+
+class FeatureEnhance : public testing::BackendTest {};
 
 // Band areas in closed form (x-y): the rim band is the rectangle minus its inset by b; the
 // ridge band is 2b wide across the inset.
@@ -51,11 +54,11 @@ Bands measure(const PointCloud& cloud, std::size_t count, const SceneTruth& trut
     return out;
 }
 
-TEST(FeatureEnhance, RidgeAndRimsBecomeDenserAndTheRestStays) {
+TEST_P(FeatureEnhance, RidgeAndRimsBecomeDenserAndTheRestStays) {
     SyntheticScene scene = make_scene("gable", SceneOptions{});
     const double s = scene.nominal_spacing;
     PointCloud& cloud = scene.cloud;
-    const RefineReport report = testing::refine_with(cloud, s, RefineSteps{});
+    const RefineReport report = testing::refine_with(cloud, s, RefineSteps{}, {}, &backend());
     ASSERT_DOUBLE_EQ(report.params.enhance.gamma_enhance, report.params.upsampling.gamma / 2.0);
     ASSERT_TRUE(report.enhanced);
     EXPECT_GT(report.enhancing.interior_features, 0u);
@@ -75,16 +78,16 @@ TEST(FeatureEnhance, RidgeAndRimsBecomeDenserAndTheRestStays) {
     }
     for (std::size_t i = report.upsampled_points; i < cloud.size(); ++i) {
         EXPECT_EQ(cloud.labels[i], PointLabel::kInsertedFeature);
-        EXPECT_NEAR(cloud.normals[i].norm(), 1.0, 1e-9);
+        EXPECT_NEAR(cloud.normals[i].norm(), 1.0, tolerance(1e-9));
         EXPECT_LE(scene.truth->distance_to_surface(cloud.world(i)), worst_original + 0.01 * s);
     }
 }
 
 // A flat roof has no normal discontinuity: the enhancing step only works along the outline.
-TEST(FeatureEnhance, FlatRoofGainsPointsOnlyNearTheOutline) {
+TEST_P(FeatureEnhance, FlatRoofGainsPointsOnlyNearTheOutline) {
     SyntheticScene scene = make_scene("plane", SceneOptions{});
     const double s = scene.nominal_spacing;
-    const RefineReport report = testing::refine_with(scene.cloud, s, RefineSteps{});
+    const RefineReport report = testing::refine_with(scene.cloud, s, RefineSteps{}, {}, &backend());
     EXPECT_GT(report.output_points, report.upsampled_points);
     for (std::size_t i = report.upsampled_points; i < scene.cloud.size(); ++i) {
         const Eigen::Vector3d w = scene.cloud.world(i);
@@ -95,10 +98,10 @@ TEST(FeatureEnhance, FlatRoofGainsPointsOnlyNearTheOutline) {
 // Boundary points are the position-discontinuous features: every one of them is a feature
 // point, and boundary enhancing inserts along the outline, on it. (Interior enhancing, which
 // runs first as in the paper, has already filled much of the band inside the rim.)
-TEST(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
+TEST_P(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
     SyntheticScene scene = make_scene("plane", SceneOptions{});
     const double s = scene.nominal_spacing;
-    const RefineReport report = testing::refine_with(scene.cloud, s, RefineSteps{});
+    const RefineReport report = testing::refine_with(scene.cloud, s, RefineSteps{}, {}, &backend());
     EXPECT_EQ(report.enhancing.boundary_features,
               report.smoothing.boundary_points + report.boundary_upsampling.inserted);
     EXPECT_GT(report.enhancing.boundary.inserted, 20u);
@@ -120,29 +123,30 @@ TEST(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
     }
 }
 
-TEST(FeatureEnhance, RejectsGammaEnhanceNotBelowGamma) {
+TEST_P(FeatureEnhance, RejectsGammaEnhanceNotBelowGamma) {
     SyntheticScene scene = make_scene("plane", SceneOptions{});
     PointCloud& cloud = scene.cloud;
     RefineParams params;
     params.spacing.spacing = scene.nominal_spacing;
-    auto backend = make_reference_backend();
+    Backend& backend = this->backend();
     std::vector<Eigen::Vector3d> directions;
-    refine_point_cloud(cloud, params, *backend, RefineSteps::smoothing_only(), {}, &directions)
+    refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only(), {}, &directions)
         .smoothing;
     RefineParams resolved = params.resolve(scene.nominal_spacing);
     resolved.enhance.gamma_enhance = resolved.upsampling.gamma;
     try {
-        enhance_features(cloud, directions, resolved.upsampling, resolved.enhance,
-                         *make_reference_backend());
+        enhance_features(cloud, directions, resolved.upsampling, resolved.enhance, backend);
         FAIL() << "expected InvalidParameter";
     } catch (const InvalidParameter& e) {
         EXPECT_NE(std::string(e.what()).find("enhance.gamma_enhance"), std::string::npos);
     }
     resolved.enhance.gamma_enhance = 0.0;
-    EXPECT_THROW(enhance_features(cloud, directions, resolved.upsampling, resolved.enhance,
-                                  *make_reference_backend()),
-                 InvalidParameter);
+    EXPECT_THROW(
+        enhance_features(cloud, directions, resolved.upsampling, resolved.enhance, backend),
+        InvalidParameter);
 }
+
+INSTANTIATE_BACKEND_TESTS(FeatureEnhance);
 
 }  // namespace
 }  // namespace lidar_refine

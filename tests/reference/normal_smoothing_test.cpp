@@ -5,21 +5,23 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
 namespace lidar_refine {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Eigen::Vector3d up(const Eigen::Vector3d&) { return Eigen::Vector3d::UnitZ(); }
+
+class NormalSmoothingTest : public testing::BackendTest {};
 
 // Noise of 0.25 s (plane) and 0.5 s: PCA normals are 4.6 and 9.6 degrees off on average;
 // eight passes bring them to 1.6 and 4.9 degrees (measured, seed 3).
-TEST(NormalSmoothingTest, HalvesTheAngleErrorOnANoisyPlane) {
+TEST_P(NormalSmoothingTest, HalvesTheAngleErrorOnANoisyPlane) {
     for (const double noise : {0.25, 0.5}) {
         SceneOptions options;
         options.noise_sigma = noise * 0.5;
@@ -27,14 +29,15 @@ TEST(NormalSmoothingTest, HalvesTheAngleErrorOnANoisyPlane) {
         SCOPED_TRACE("plane, noise " + std::to_string(noise) + " s, seed 3");
         SyntheticScene scene = make_scene("plane", options);
         const RefineParams p = RefineParams{}.resolve(scene.nominal_spacing);
-        auto backend = make_reference_backend();
-        estimate_normals(scene.cloud, p.normals, *backend);
+        Backend& backend = this->backend();
+        estimate_normals(scene.cloud, p.normals, backend);
         const double before = testing::mean_angle_deg(scene.cloud, up);
-        smooth_normals(scene.cloud, p.normal_smoothing, *backend);
+        smooth_normals(scene.cloud, p.normal_smoothing, backend);
         const double after = testing::mean_angle_deg(scene.cloud, up);
         std::printf("noise %.2f s: mean normal error %.2f -> %.2f degrees\n", noise, before, after);
         EXPECT_LE(after, 0.5 * before + (noise > 0.3 ? 0.1 : 0.0));
-        for (const Eigen::Vector3d& n : scene.cloud.normals) EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+        for (const Eigen::Vector3d& n : scene.cloud.normals)
+            EXPECT_NEAR(n.norm(), 1.0, tolerance(1e-12));
     }
 }
 
@@ -44,7 +47,7 @@ TEST(NormalSmoothingTest, HalvesTheAngleErrorOnANoisyPlane) {
 // at noise 0.1 s (docs/decisions.md). At noise 0.1 s every such point passes; at 0.2 s a point
 // whose noise reaches 2.5 sigma lies as close to the other plane as to its own, so 95% is asserted
 // (measured 94-98% over 8 seeds before smoothing, 96-100% after).
-TEST(NormalSmoothingTest, KeepsTheRidgeSharpOnANoisyGable) {
+TEST_P(NormalSmoothingTest, KeepsTheRidgeSharpOnANoisyGable) {
     struct Case {
         double noise;  // in spacings
         std::uint64_t seed;
@@ -63,9 +66,9 @@ TEST(NormalSmoothingTest, KeepsTheRidgeSharpOnANoisyGable) {
         const SyntheticScene clean = make_scene("gable", options);
         ASSERT_EQ(clean.cloud.size(), scene.cloud.size());
         const RefineParams p = RefineParams{}.resolve(scene.nominal_spacing);
-        auto backend = make_reference_backend();
-        estimate_normals(scene.cloud, p.normals, *backend);
-        smooth_normals(scene.cloud, p.normal_smoothing, *backend);
+        Backend& backend = this->backend();
+        estimate_normals(scene.cloud, p.normals, backend);
+        smooth_normals(scene.cloud, p.normal_smoothing, backend);
 
         const double s = scene.nominal_spacing;
         const Eigen::Vector3d south(0.0, -0.5, std::sqrt(0.75)), north(0.0, 0.5, std::sqrt(0.75));
@@ -93,31 +96,31 @@ TEST(NormalSmoothingTest, KeepsTheRidgeSharpOnANoisyGable) {
 }
 
 // Iterations 0 leaves the normals alone; a plane stays a plane.
-TEST(NormalSmoothingTest, ExactPlaneIsAFixedPoint) {
+TEST_P(NormalSmoothingTest, ExactPlaneIsAFixedPoint) {
     PointCloud cloud = testing::grid_cloud(12, 12, 0.5, [](double x, double) { return 0.5 * x; });
     const RefineParams p = RefineParams{}.resolve(0.5);
-    auto backend = make_reference_backend();
-    estimate_normals(cloud, p.normals, *backend);
+    Backend& backend = this->backend();
+    estimate_normals(cloud, p.normals, backend);
     const std::vector<Eigen::Vector3d> before = cloud.normals;
     NormalSmoothingParams none = p.normal_smoothing;
     none.iterations = 0;
-    smooth_normals(cloud, none, *backend);
+    smooth_normals(cloud, none, backend);
     EXPECT_EQ(cloud.normals, before);
-    smooth_normals(cloud, p.normal_smoothing, *backend);
+    smooth_normals(cloud, p.normal_smoothing, backend);
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-        EXPECT_NEAR(cloud.normals[i].dot(before[i]), 1.0, 1e-12);
+        EXPECT_NEAR(cloud.normals[i].dot(before[i]), 1.0, tolerance(1e-12));
     }
 }
 
-TEST(NormalSmoothingTest, RejectsBadParametersAndMissingNormals) {
+TEST_P(NormalSmoothingTest, RejectsBadParametersAndMissingNormals) {
     PointCloud cloud = testing::grid_cloud(4, 4, 1.0);
-    auto backend = make_reference_backend();
+    Backend& backend = this->backend();
     NormalSmoothingParams params = RefineParams{}.resolve(1.0).normal_smoothing;
-    EXPECT_THROW(smooth_normals(cloud, params, *backend), InputError);
+    EXPECT_THROW(smooth_normals(cloud, params, backend), InputError);
     cloud.normals.assign(cloud.size(), Eigen::Vector3d::UnitZ());
     params.sigma_g_deg = 95.0;
     try {
-        smooth_normals(cloud, params, *backend);
+        smooth_normals(cloud, params, backend);
         FAIL() << "sigma_g_deg 95 accepted";
     } catch (const InvalidParameter& e) {
         EXPECT_NE(std::string(e.what()).find("normal_smoothing.sigma_g_deg = 95"),
@@ -125,6 +128,8 @@ TEST(NormalSmoothingTest, RejectsBadParametersAndMissingNormals) {
             << e.what();
     }
 }
+
+INSTANTIATE_BACKEND_TESTS(NormalSmoothingTest);
 
 }  // namespace
 }  // namespace lidar_refine

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -74,10 +75,12 @@ RidgeBand ridge_band(const SyntheticScene& scene, const PointCloud& clean, const
     return r;
 }
 
+class PositionSmoothingTest : public testing::BackendTest {};
+
 // Default parameters, each scene's spacing estimated from itself.
 // Measured (seed 3): Fig. 3 0.240 -> 0.102 m; Fig. 9 at the paper's 50% / 100% noise
 // 0.112 -> 0.027 / 0.221 -> 0.078 m.
-TEST(PositionSmoothingTest, HalvesTheInteriorDistanceOnThePaperScenes) {
+TEST_P(PositionSmoothingTest, HalvesTheInteriorDistanceOnThePaperScenes) {
     const double paper_50 = 0.5 / std::sqrt(3.0), paper_100 = 1.0 / std::sqrt(3.0);
     for (const SceneCase& c :
          {SceneCase{"two-blocks", -1.0, 1.0, 3}, SceneCase{"square-hole", paper_50, 1.0, 3},
@@ -85,9 +88,8 @@ TEST(PositionSmoothingTest, HalvesTheInteriorDistanceOnThePaperScenes) {
         SCOPED_TRACE(describe(c));
         const SyntheticScene scene = make(c);
         PointCloud cloud = scene.cloud;
-        auto backend = make_reference_backend();
-        refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
-            .smoothing;
+        Backend& backend = this->backend();
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
         expect_interior_halved(describe(c), scene, cloud);
     }
 }
@@ -99,7 +101,7 @@ TEST(PositionSmoothingTest, HalvesTheInteriorDistanceOnThePaperScenes) {
 // 0.708 -> 0.165 m, 5% 0.685 -> 0.246 m; points within two shared spacings (4.68 m) of the
 // ridge: 0.712 -> 0.296, 0.701 -> 0.323, 0.647 -> 0.352 m. With each density's own spacing
 // the 100% and 20% clouds lose only 2% and 32% (docs/results.md, Table 2).
-TEST(PositionSmoothingTest, Fig10OneParameterSetHalvesTheInteriorAtEveryDensity) {
+TEST_P(PositionSmoothingTest, Fig10OneParameterSetHalvesTheInteriorAtEveryDensity) {
     constexpr std::uint64_t kSeed = 3;
     const double shared =
         estimate_spacing(make(SceneCase{"wedge", -1.0, 0.05, kSeed}).cloud, SpacingParams{})
@@ -115,9 +117,9 @@ TEST(PositionSmoothingTest, Fig10OneParameterSetHalvesTheInteriorAtEveryDensity)
         SCOPED_TRACE(describe(c));
         const SyntheticScene scene = make(c);
         PointCloud cloud = scene.cloud;
-        auto backend = make_reference_backend();
+        Backend& backend = this->backend();
         const SmoothingReport report =
-            refine_point_cloud(cloud, params, *backend, RefineSteps::smoothing_only()).smoothing;
+            refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only()).smoothing;
         EXPECT_FALSE(report.spacing_estimated);
         EXPECT_DOUBLE_EQ(report.spacing, shared);
         expect_interior_halved(describe(c) + ", shared s", scene, cloud);
@@ -137,7 +139,7 @@ TEST(PositionSmoothingTest, Fig10OneParameterSetHalvesTheInteriorAtEveryDensity)
 
 // Points within two spacings of a ridge (by their noise-free position): their mean distance to
 // the true surface does not grow, so smoothing does not round the ridge.
-TEST(PositionSmoothingTest, RidgePointsDoNotMoveAwayFromTheSurface) {
+TEST_P(PositionSmoothingTest, RidgePointsDoNotMoveAwayFromTheSurface) {
     struct RidgeCase {
         SceneCase scene;
         bool ridge_along_x;
@@ -153,9 +155,8 @@ TEST(PositionSmoothingTest, RidgePointsDoNotMoveAwayFromTheSurface) {
         const SyntheticScene clean = make(clean_case);
         ASSERT_EQ(clean.cloud.size(), scene.cloud.size());
         PointCloud cloud = scene.cloud;
-        auto backend = make_reference_backend();
-        refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
-            .smoothing;
+        Backend& backend = this->backend();
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
         const RidgeBand r = ridge_band(scene, clean.cloud, cloud, c.ridge_along_x, c.ridge,
                                        2.0 * scene.nominal_spacing);
         ASSERT_GT(r.count, 50u);
@@ -166,22 +167,24 @@ TEST(PositionSmoothingTest, RidgePointsDoNotMoveAwayFromTheSurface) {
 }
 
 // A clean plane and a clean gable are fixed points: nothing moves off the surface.
-TEST(PositionSmoothingTest, CleanSurfacesStayOnTheSurface) {
+TEST_P(PositionSmoothingTest, CleanSurfacesStayOnTheSurface) {
     for (const char* name : {"plane", "gable"}) {
         SCOPED_TRACE(name);
         SceneOptions options;
         options.noise_sigma = 0.0;
         const SyntheticScene scene = make_scene(name, options);
         PointCloud cloud = scene.cloud;
-        auto backend = make_reference_backend();
+        Backend& backend = this->backend();
         const SmoothingReport report =
-            refine_point_cloud(cloud, RefineParams{}, *backend, RefineSteps::smoothing_only())
+            refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only())
                 .smoothing;
         const SceneMetrics m = evaluate_scene(*scene.truth, cloud, scene.nominal_spacing);
-        EXPECT_LT(m.interior_mean, 1e-9);
+        EXPECT_LT(m.interior_mean, tolerance(1e-9));
         EXPECT_GT(report.boundary_points, 0u);
     }
 }
+
+INSTANTIATE_BACKEND_TESTS(PositionSmoothingTest);
 
 }  // namespace
 }  // namespace lidar_refine

@@ -10,12 +10,12 @@
 namespace lidar_refine::testing {
 
 RefineReport refine_with(PointCloud& cloud, double s, const RefineSteps& steps,
-                         const std::function<void(RefineParams&)>& tune) {
+                         const std::function<void(RefineParams&)>& tune, Backend* backend) {
     RefineParams params;
     params.spacing.spacing = s;
     if (tune) tune(params);
-    auto backend = make_reference_backend();
-    return refine_point_cloud(cloud, params, *backend, steps);
+    if (backend != nullptr) return refine_point_cloud(cloud, params, *backend, steps);
+    return refine_point_cloud(cloud, params, *make_reference_backend(), steps);
 }
 
 std::vector<double> nearest_neighbour_distances(const std::vector<Eigen::Vector3d>& points) {

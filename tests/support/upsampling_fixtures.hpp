@@ -8,16 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "lidar_refine/backend.hpp"
 #include "lidar_refine/params.hpp"
 #include "lidar_refine/point_cloud.hpp"
 #include "lidar_refine/refine.hpp"
 
 namespace lidar_refine::testing {
 
-/// Runs refine_point_cloud on the reference backend with spacing `s` (metres) fixed and the
-/// given steps; `tune` may change the parameters first.
+/// Runs refine_point_cloud on `backend` (default: the reference) with spacing `s` (metres)
+/// fixed and the given steps; `tune` may change the parameters first.
 RefineReport refine_with(PointCloud& cloud, double s, const RefineSteps& steps,
-                         const std::function<void(RefineParams&)>& tune = {});
+                         const std::function<void(RefineParams&)>& tune = {},
+                         Backend* backend = nullptr);
 
 /// Each point's distance to its nearest other point (3D, metres; 0 for duplicates).
 std::vector<double> nearest_neighbour_distances(const std::vector<Eigen::Vector3d>& points);

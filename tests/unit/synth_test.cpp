@@ -8,13 +8,13 @@
 #include <cmath>
 #include <set>
 
+#include "core/constants.hpp"
 #include "lidar_refine/error.hpp"
 #include "neighbours/neighbours.hpp"
 
 namespace lidar_refine {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const double kTan30 = std::tan(kPi / 6.0);
 
 SceneOptions clean(Sampling sampling = Sampling::kGrid) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "lidar_refine/error.hpp"
 #include "neighbours/neighbours.hpp"
 #include "synth/roof_geometry.hpp"
@@ -15,7 +16,6 @@
 namespace lidar_refine {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const double kTan30 = std::tan(kPi / 6.0);
 
 SceneOptions clean() {
