@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "lidar_refine/refine.hpp"
-#include "neighbours/neighbours.hpp"
 #include "synth/synth.hpp"
 
 namespace lr = lidar_refine;
@@ -259,31 +258,18 @@ void boundary_rules() {
             lr::estimate_normals(scene.cloud, p.normals, *backend);
             lr::detect_boundary(scene.cloud, p.boundary, *backend);
             std::size_t deep = 0, deep_labelled = 0, labelled_count = 0;
-            std::vector<Eigen::Vector3d> labelled;
             for (std::size_t i = 0; i < scene.cloud.size(); ++i) {
                 const Eigen::Vector3d w = scene.cloud.world(i);
                 const bool b = lr::is_boundary(scene.cloud.labels[i]);
-                if (b) labelled.push_back(scene.cloud.positions[i]), ++labelled_count;
+                if (b) ++labelled_count;
                 if (scene.truth->inside_footprint(w) &&
                     scene.truth->distance_to_outline(w) > 2.0 * p.boundary.radius) {
                     ++deep;
                     deep_labelled += b ? 1 : 0;
                 }
             }
-            const lr::PointIndex all(scene.cloud.positions, lr::SearchSpace::kXy);
-            const lr::PointIndex marked(labelled, lr::SearchSpace::kXy);
-            std::size_t covered = 0, found = 0;
-            std::vector<lr::Neighbour> near;
-            for (const Eigen::Vector3d& sample : scene.truth->sample_outline(0.1 * s)) {
-                const Eigen::Vector3d local = sample - scene.cloud.origin;
-                all.radius_search(local, s, near);
-                if (near.empty()) continue;
-                ++covered;
-                marked.radius_search(local, s, near);
-                found += near.empty() ? 0 : 1;
-            }
             deep_sum += static_cast<double>(deep_labelled) / static_cast<double>(deep);
-            coverage_sum += static_cast<double>(found) / static_cast<double>(covered);
+            coverage_sum += lr::outline_coverage(*scene.truth, scene.cloud, s);
             boundary_sum +=
                 static_cast<double>(labelled_count) / static_cast<double>(scene.cloud.size());
         }

@@ -16,4 +16,13 @@ std::size_t host_thread_count();
 void parallel_for_chunks(std::size_t count,
                          const std::function<void(std::size_t, std::size_t)>& body);
 
+/// Runs `body(i)` for every i in [0, count) on the chunks of parallel_for_chunks: the per-point
+/// loop of every pass, which writes only point i's own output.
+template <class Body>
+void parallel_for_each_point(std::size_t count, const Body& body) {
+    parallel_for_chunks(count, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) body(i);
+    });
+}
+
 }  // namespace lidar_refine

@@ -12,17 +12,15 @@ std::vector<cl_int> radius_prefix_counts(const std::vector<Eigen::Vector3d>& pos
                                          const NeighbourLists& neighbours, double radius) {
     const double r_sq = radius * radius;
     std::vector<cl_int> counts(positions.size(), 0);
-    parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            cl_int within = 0;
-            for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
-                if ((positions[static_cast<std::size_t>(*j)] - positions[i]).squaredNorm() > r_sq) {
-                    break;
-                }
-                ++within;
+    parallel_for_each_point(positions.size(), [&](std::size_t i) {
+        cl_int within = 0;
+        for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
+            if ((positions[static_cast<std::size_t>(*j)] - positions[i]).squaredNorm() > r_sq) {
+                break;
             }
-            counts[i] = within;
+            ++within;
         }
+        counts[i] = within;
     });
     return counts;
 }
@@ -35,10 +33,8 @@ void OpenClBackend::detect_boundary(const std::vector<Eigen::Vector3d>& position
                                     BoundaryDetection& out) {
     const std::size_t n = positions.size();
     require_size("detect_boundary: normals", normals.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
+    cl_command_queue queue = begin_pass(positions);
     upload_lists(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a);
-    upload_positions(queue, positions, workspace_.positions);
     upload_vectors(queue, normals, workspace_.vectors_a);
     workspace_.ints_in.upload(queue, radius_prefix_counts(positions, neighbours, params.radius));
     workspace_.flags.resize(queue, n);

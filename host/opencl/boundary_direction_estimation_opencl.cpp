@@ -7,17 +7,14 @@ void OpenClBackend::estimate_boundary_directions(const std::vector<Eigen::Vector
                                                  const NeighbourLists& neighbours,
                                                  std::vector<Eigen::Vector3d>& directions_out) {
     const std::size_t n = positions.size();
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions);
     upload_lists(queue, neighbours, n, "boundary directions: neighbour lists", workspace_.lists_a);
     cl_kernel kernel = session_.kernel("boundary_direction_estimation");
     KernelArgs(kernel)
         .points(workspace_.positions, n)
         .lists(workspace_.lists_a)
         .field(workspace_.vectors_out);
-    session_.enqueue(kernel, n);
-    download_vectors(queue, workspace_.vectors_out, directions_out);
+    run_pass(kernel, n, directions_out);
 }
 
 }  // namespace lidar_refine::opencl

@@ -12,9 +12,7 @@ void OpenClBackend::smooth_boundary_directions(const std::vector<Eigen::Vector3d
                                                std::vector<Eigen::Vector3d>& directions_out) {
     const std::size_t n = positions.size();
     require_size("smooth_boundary_directions: directions", directions_in.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions);
     upload_vectors(queue, directions_in, workspace_.vectors_a);
     upload_lists(queue, xy_neighbours, n, "smooth_boundary_directions: x-y lists",
                  workspace_.lists_a);
@@ -26,11 +24,9 @@ void OpenClBackend::smooth_boundary_directions(const std::vector<Eigen::Vector3d
         .field(workspace_.vectors_a)
         .lists(workspace_.lists_a)
         .lists(workspace_.lists_b)
-        .value(inverse_square(params.sigma_f))
-        .value(inverse_influence_scale(params.sigma_g_deg))
+        .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .field(workspace_.vectors_out);
-    session_.enqueue(kernel, n);
-    download_vectors(queue, workspace_.vectors_out, directions_out);
+    run_pass(kernel, n, directions_out);
 }
 
 }  // namespace lidar_refine::opencl

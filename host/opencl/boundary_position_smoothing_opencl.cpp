@@ -16,9 +16,7 @@ void OpenClBackend::smooth_boundary_positions(const std::vector<Eigen::Vector3d>
     const std::size_t n = positions_in.size();
     require_size("smooth_boundary_positions: normals", normals.size(), n);
     require_size("smooth_boundary_positions: directions", directions.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions_in, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions_in);
     upload_vectors(queue, normals, workspace_.vectors_a);
     upload_vectors(queue, directions, workspace_.vectors_b);
     upload_lists(queue, xy_neighbours, n, "smooth_boundary_positions: x-y lists",
@@ -32,16 +30,13 @@ void OpenClBackend::smooth_boundary_positions(const std::vector<Eigen::Vector3d>
         .field(workspace_.vectors_b)
         .lists(workspace_.lists_a)
         .lists(workspace_.lists_b)
-        .value(inverse_square(params.sigma_f))
-        .value(inverse_influence_scale(params.sigma_g_deg))
+        .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .field(workspace_.vectors_out);
-    session_.enqueue(kernel, n);
     std::vector<Eigen::Vector3d> moves;
-    download_vectors(queue, workspace_.vectors_out, moves);
+    run_pass(kernel, n, moves);
     positions_out.resize(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) positions_out[i] = positions_in[i] + moves[i];
-    });
+    parallel_for_each_point(n,
+                            [&](std::size_t i) { positions_out[i] = positions_in[i] + moves[i]; });
 }
 
 }  // namespace lidar_refine::opencl

@@ -13,13 +13,9 @@ void OpenClBackend::follow_interior(const std::vector<Eigen::Vector3d>& before,
                                     std::vector<std::uint8_t>& followed_out) {
     const std::size_t n = before.size();
     require_size("follow_interior: positions after the pass", after.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
+    cl_command_queue queue = begin_pass(before);
     std::vector<Eigen::Vector3d> moves(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) moves[i] = after[i] - before[i];
-    });
-    upload_positions(queue, before, workspace_.positions);
+    parallel_for_each_point(n, [&](std::size_t i) { moves[i] = after[i] - before[i]; });
     upload_vectors(queue, moves, workspace_.vectors_a);
     upload_lists(queue, boundary_neighbours, n, "follow_interior: boundary lists",
                  workspace_.lists_a);
@@ -34,13 +30,11 @@ void OpenClBackend::follow_interior(const std::vector<Eigen::Vector3d>& before,
     const std::vector<cl_int> chosen = workspace_.ints_out.download(queue);
     positions_out.resize(n);
     followed_out.assign(n, 0);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t q = begin; q < end; ++q) {
-            positions_out[q] = after[q];
-            if (chosen[q] >= 0) {
-                positions_out[q] += moves[static_cast<std::size_t>(chosen[q])];
-                followed_out[q] = 1;
-            }
+    parallel_for_each_point(n, [&](std::size_t q) {
+        positions_out[q] = after[q];
+        if (chosen[q] >= 0) {
+            positions_out[q] += moves[static_cast<std::size_t>(chosen[q])];
+            followed_out[q] = 1;
         }
     });
 }

@@ -8,9 +8,7 @@ void OpenClBackend::estimate_normals(const std::vector<Eigen::Vector3d>& positio
                                      const NeighbourLists& neighbours,
                                      std::vector<Eigen::Vector3d>& normals_out) {
     const std::size_t n = positions.size();
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions);
     upload_lists(queue, neighbours, n, "normals: neighbour lists", workspace_.lists_a);
     workspace_.floats_a.resize(queue, n);
     cl_kernel kernel = session_.kernel("normal_estimation");
@@ -29,8 +27,7 @@ void OpenClBackend::estimate_normals(const std::vector<Eigen::Vector3d>& positio
         .field(workspace_.vectors_b)
         .buffer(workspace_.floats_a)
         .field(workspace_.vectors_out);
-    session_.enqueue(choose, n);
-    download_vectors(queue, workspace_.vectors_out, normals_out);
+    run_pass(choose, n, normals_out);
 }
 
 }  // namespace lidar_refine::opencl

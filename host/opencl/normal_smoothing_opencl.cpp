@@ -12,9 +12,7 @@ void OpenClBackend::smooth_normals(const std::vector<Eigen::Vector3d>& positions
                                    std::vector<Eigen::Vector3d>& normals_out) {
     const std::size_t n = positions.size();
     require_size("smooth_normals: normals", normals_in.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions);
     upload_vectors(queue, normals_in, workspace_.vectors_a);
     upload_lists(queue, neighbours, n, "smooth_normals: neighbour lists", workspace_.lists_a);
     cl_kernel kernel = session_.kernel("normal_smoothing");
@@ -22,11 +20,9 @@ void OpenClBackend::smooth_normals(const std::vector<Eigen::Vector3d>& positions
         .points(workspace_.positions, n)
         .field(workspace_.vectors_a)
         .lists(workspace_.lists_a)
-        .value(inverse_square(params.sigma_f))
-        .value(inverse_influence_scale(params.sigma_g_deg))
+        .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .field(workspace_.vectors_out);
-    session_.enqueue(kernel, n);
-    download_vectors(queue, workspace_.vectors_out, normals_out);
+    run_pass(kernel, n, normals_out);
 }
 
 }  // namespace lidar_refine::opencl

@@ -1,7 +1,6 @@
 // The OpenCL backend's construction, its name and the factories of lidar_refine/opencl.hpp.
 #include "opencl/opencl_backend.hpp"
 
-#include <cmath>
 #include <memory>
 #include <string>
 
@@ -35,10 +34,17 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
                                              boundary);
 }
 
-float inverse_square(double sigma) { return static_cast<float>(1.0 / (sigma * sigma)); }
+cl_command_queue OpenClBackend::begin_pass(const std::vector<Eigen::Vector3d>& positions) {
+    cl_command_queue queue = session_.queue();
+    workspace_.prepare(queue, positions.size());
+    upload_positions(queue, positions, workspace_.positions);
+    return queue;
+}
 
-float inverse_influence_scale(double sigma_g_deg) {
-    return static_cast<float>(1.0 / (1.0 - std::cos(degrees_to_radians(sigma_g_deg))));
+void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,
+                             std::vector<Eigen::Vector3d>& out) {
+    session_.enqueue(kernel, count);
+    download_vectors(session_.queue(), workspace_.vectors_out, out);
 }
 
 }  // namespace opencl

@@ -76,16 +76,17 @@ class OpenClBackend final : public ComputeBackend {
                                    const GapFillRule& boundary) override;
 
   private:
+    // Every pass starts so: the workspace sized for `positions` and the positions on the
+    // device. Returns the queue the pass's other uploads go to.
+    cl_command_queue begin_pass(const std::vector<Eigen::Vector3d>& positions);
+    // Runs `kernel` over `count` points and downloads its 3-component output (vectors_out).
+    void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
+
     Session session_;
     Workspace workspace_;
     // The engine has no up-sampling kernels yet (batched insertion, algorithm.md section 4): its
     // up-sampling runs the serial algorithm on the host, so both backends insert the same points.
     reference::ReferenceBackend host_upsampling_;
 };
-
-/// 1 / sigma^2 for the spatial weight and 1 / (1 - cos sigma_g) for the influence weight, as the
-/// kernels take them (kernels/common.clh).
-float inverse_square(double sigma);
-float inverse_influence_scale(double sigma_g_deg);
 
 }  // namespace lidar_refine::opencl

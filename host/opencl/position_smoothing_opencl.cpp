@@ -12,9 +12,7 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
                                      std::vector<Eigen::Vector3d>& positions_out) {
     const std::size_t n = positions_in.size();
     require_size("smooth_positions: normals", normals.size(), n);
-    cl_command_queue queue = session_.queue();
-    workspace_.prepare(queue, n);
-    upload_positions(queue, positions_in, workspace_.positions);
+    cl_command_queue queue = begin_pass(positions_in);
     upload_vectors(queue, normals, workspace_.vectors_a);
     upload_lists(queue, neighbours, n, "smooth_positions: neighbour lists", workspace_.lists_a);
     workspace_.floats_a.resize(queue, n);
@@ -23,16 +21,13 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
         .points(workspace_.positions, n)
         .field(workspace_.vectors_a)
         .lists(workspace_.lists_a)
-        .value(inverse_square(params.sigma_f))
-        .value(inverse_influence_scale(params.sigma_g_deg))
+        .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .buffer(workspace_.floats_a);
     session_.enqueue(kernel, n);
     const std::vector<float> moves = workspace_.floats_a.download(queue);
     positions_out.resize(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            positions_out[i] = positions_in[i] + static_cast<double>(moves[i]) * normals[i];
-        }
+    parallel_for_each_point(n, [&](std::size_t i) {
+        positions_out[i] = positions_in[i] + static_cast<double>(moves[i]) * normals[i];
     });
 }
 

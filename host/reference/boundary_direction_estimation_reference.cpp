@@ -43,11 +43,9 @@ void ReferenceBackend::estimate_boundary_directions(const std::vector<Eigen::Vec
                                                     const NeighbourLists& neighbours,
                                                     std::vector<Eigen::Vector3d>& directions_out) {
     directions_out.resize(positions.size());
-    parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            directions_out[i] = neighbours.count(i) == 0 ? Eigen::Vector3d::Zero()
-                                                         : direction_of(positions, neighbours, i);
-        }
+    parallel_for_each_point(positions.size(), [&](std::size_t i) {
+        directions_out[i] = neighbours.count(i) == 0 ? Eigen::Vector3d::Zero()
+                                                     : direction_of(positions, neighbours, i);
     });
 }
 

@@ -62,19 +62,16 @@ void ReferenceBackend::smooth_boundary_directions(const std::vector<Eigen::Vecto
                                                   std::vector<Eigen::Vector3d>& directions_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     directions_out.resize(positions.size());
-    parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t b = begin; b < end; ++b) {
-            if (xy_neighbours.count(b) == 0) {
-                directions_out[b] = directions_in[b];
-                continue;
-            }
-            const Eigen::Vector2d xy =
-                smooth_xy(positions, directions_in, xy_neighbours, params.sigma_f, g, b);
-            const double z =
-                smooth_z(positions, directions_in, block_neighbours, params.sigma_f, g, b);
-            const Eigen::Vector3d d = normalised_or_zero(Eigen::Vector3d(xy.x(), xy.y(), z));
-            directions_out[b] = d.squaredNorm() > 0.0 ? d : directions_in[b];
+    parallel_for_each_point(positions.size(), [&](std::size_t b) {
+        if (xy_neighbours.count(b) == 0) {
+            directions_out[b] = directions_in[b];
+            return;
         }
+        const Eigen::Vector2d xy =
+            smooth_xy(positions, directions_in, xy_neighbours, params.sigma_f, g, b);
+        const double z = smooth_z(positions, directions_in, block_neighbours, params.sigma_f, g, b);
+        const Eigen::Vector3d d = normalised_or_zero(Eigen::Vector3d(xy.x(), xy.y(), z));
+        directions_out[b] = d.squaredNorm() > 0.0 ? d : directions_in[b];
     });
 }
 

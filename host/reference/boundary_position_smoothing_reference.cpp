@@ -83,24 +83,22 @@ void ReferenceBackend::smooth_boundary_positions(const std::vector<Eigen::Vector
                                                  std::vector<Eigen::Vector3d>& positions_out) {
     const InfluenceWeight g(degrees_to_radians(params.sigma_g_deg));
     positions_out.resize(positions_in.size());
-    parallel_for_chunks(positions_in.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t b = begin; b < end; ++b) {
-            const Eigen::Vector3d& p = positions_in[b];
-            if (xy_neighbours.count(b) == 0) {
-                positions_out[b] = p;
-                continue;
-            }
-            const Eigen::Vector2d xy =
-                predict_xy(positions_in, directions, xy_neighbours, params.sigma_f, g, b);
-            const double z =
-                predict_z(positions_in, directions, block_neighbours, params.sigma_f, g, b);
-            const Eigen::Vector3d target(xy.x(), xy.y(), z);
-            // Move in the tangent plane, across the boundary line only: keeps the normal
-            // smoothing's result and the spacing along the boundary.
-            const Eigen::Vector3d u =
-                normalised_or_zero(Eigen::Vector3d(normals[b].cross(directions[b])));
-            positions_out[b] = p + (target - p).dot(u) * u;
+    parallel_for_each_point(positions_in.size(), [&](std::size_t b) {
+        const Eigen::Vector3d& p = positions_in[b];
+        if (xy_neighbours.count(b) == 0) {
+            positions_out[b] = p;
+            return;
         }
+        const Eigen::Vector2d xy =
+            predict_xy(positions_in, directions, xy_neighbours, params.sigma_f, g, b);
+        const double z =
+            predict_z(positions_in, directions, block_neighbours, params.sigma_f, g, b);
+        const Eigen::Vector3d target(xy.x(), xy.y(), z);
+        // Move in the tangent plane, across the boundary line only: keeps the normal
+        // smoothing's result and the spacing along the boundary.
+        const Eigen::Vector3d u =
+            normalised_or_zero(Eigen::Vector3d(normals[b].cross(directions[b])));
+        positions_out[b] = p + (target - p).dot(u) * u;
     });
 }
 

@@ -14,20 +14,18 @@ void ReferenceBackend::follow_interior(const std::vector<Eigen::Vector3d>& befor
                                        std::vector<std::uint8_t>& followed_out) {
     positions_out.resize(before.size());
     followed_out.assign(before.size(), 0);
-    parallel_for_chunks(before.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t q = begin; q < end; ++q) {
-            positions_out[q] = after[q];
-            // Rows are sorted by (distance, index): the first pushing point is the nearest.
-            for (const std::int32_t* j = boundary_neighbours.begin(q);
-                 j != boundary_neighbours.end(q); ++j) {
-                const auto b = static_cast<std::size_t>(*j);
-                const Eigen::Vector3d v = after[b] - before[b];
-                const Eigen::Vector3d offset = before[q] - before[b];
-                if (offset.squaredNorm() < v.squaredNorm() && v.dot(offset) > 0.0) {
-                    positions_out[q] = after[q] + v;
-                    followed_out[q] = 1;
-                    break;
-                }
+    parallel_for_each_point(before.size(), [&](std::size_t q) {
+        positions_out[q] = after[q];
+        // Rows are sorted by (distance, index): the first pushing point is the nearest.
+        for (const std::int32_t* j = boundary_neighbours.begin(q); j != boundary_neighbours.end(q);
+             ++j) {
+            const auto b = static_cast<std::size_t>(*j);
+            const Eigen::Vector3d v = after[b] - before[b];
+            const Eigen::Vector3d offset = before[q] - before[b];
+            if (offset.squaredNorm() < v.squaredNorm() && v.dot(offset) > 0.0) {
+                positions_out[q] = after[q] + v;
+                followed_out[q] = 1;
+                break;
             }
         }
     });

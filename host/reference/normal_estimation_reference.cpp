@@ -89,14 +89,11 @@ void ReferenceBackend::estimate_normals(const std::vector<Eigen::Vector3d>& posi
                                         const NeighbourLists& neighbours,
                                         std::vector<Eigen::Vector3d>& normals_out) {
     std::vector<LocalPlane> planes(positions.size());
-    parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) planes[i] = fit_plane(positions, neighbours, i);
-    });
+    parallel_for_each_point(
+        positions.size(), [&](std::size_t i) { planes[i] = fit_plane(positions, neighbours, i); });
     normals_out.resize(positions.size());
-    parallel_for_chunks(positions.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            normals_out[i] = planes[best_plane_for(positions, neighbours, planes, i)].normal;
-        }
+    parallel_for_each_point(positions.size(), [&](std::size_t i) {
+        normals_out[i] = planes[best_plane_for(positions, neighbours, planes, i)].normal;
     });
 }
 

@@ -40,9 +40,7 @@ MeanStd mean_std(const std::vector<double>& values) {
 template <class F>
 std::vector<double> map_parallel(std::size_t n, F&& f) {
     std::vector<double> out(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) out[i] = f(i);
-    });
+    parallel_for_each_point(n, [&](std::size_t i) { out[i] = f(i); });
     return out;
 }
 
@@ -183,6 +181,28 @@ std::string metrics_to_json(const SceneMetrics& m) {
     append_field(out, "ground_mean", m.ground_mean);
     append_field(out, "ground_stddev", m.ground_stddev);
     return out + "}";
+}
+
+double outline_coverage(const SceneTruth& truth, const PointCloud& cloud, double spacing) {
+    std::vector<Eigen::Vector3d> labelled;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (i < cloud.labels.size() && is_boundary(cloud.labels[i])) {
+            labelled.push_back(cloud.positions[i]);
+        }
+    }
+    const PointIndex all(cloud.positions, SearchSpace::kXy);
+    const PointIndex marked(labelled, SearchSpace::kXy);
+    std::size_t covered = 0, found = 0;
+    std::vector<Neighbour> near;
+    for (const Eigen::Vector3d& sample : truth.sample_outline(0.1 * spacing)) {
+        const Eigen::Vector3d local = sample - cloud.origin;
+        all.radius_search(local, spacing, near);
+        if (near.empty()) continue;
+        ++covered;
+        marked.radius_search(local, spacing, near);
+        found += near.empty() ? 0 : 1;
+    }
+    return covered == 0 ? 0.0 : static_cast<double>(found) / static_cast<double>(covered);
 }
 
 }  // namespace lidar_refine

@@ -130,6 +130,12 @@ struct SceneMetrics {
 /// spacing and InputError for a malformed cloud.
 SceneMetrics evaluate_scene(const SceneTruth& truth, const PointCloud& cloud, double spacing);
 
+/// The share of the true outline that boundary detection found: of the outline samples (every
+/// 0.1 `spacing`) with any point of `cloud` within `spacing` in x-y, the fraction with a point
+/// labelled boundary (kBoundary or kInsertedBoundary) within `spacing` in x-y. 0 when no sample
+/// is near the cloud.
+double outline_coverage(const SceneTruth& truth, const PointCloud& cloud, double spacing);
+
 /// The metrics as one JSON object on one line: every field in declaration order, counts as
 /// integers, other numbers with 10 significant digits, null for a non-finite value.
 std::string metrics_to_json(const SceneMetrics& metrics);

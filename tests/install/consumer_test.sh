@@ -9,4 +9,4 @@ cmake --install "$build_dir" --prefix "$work_dir/prefix" >/dev/null
 cmake -S "$source_dir" -B "$work_dir/build" -DCMAKE_PREFIX_PATH="$work_dir/prefix" \
     -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work_dir/build" >/dev/null
-"$work_dir/build/refine_with_lidar_refine"
+"$work_dir/build/refine_with_lidar_refine" "$work_dir"

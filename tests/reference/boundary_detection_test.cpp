@@ -8,7 +8,6 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
-#include "neighbours/neighbours.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -177,11 +176,9 @@ ScanlineScores score_scanline_detection(int min_neighbours, std::uint64_t seed) 
 
     ScanlineScores scores;
     std::size_t deep_labelled = 0;
-    std::vector<Eigen::Vector3d> labelled;
     for (std::size_t i = 0; i < scene.cloud.size(); ++i) {
         const Eigen::Vector3d w = scene.cloud.world(i);
         const bool boundary = is_boundary(scene.cloud.labels[i]);
-        if (boundary) labelled.push_back(scene.cloud.positions[i]);
         if (scene.truth->inside_footprint(w) && scene.truth->distance_to_outline(w) > 2.0 * r) {
             ++scores.deep_points;
             deep_labelled += boundary ? 1 : 0;
@@ -189,19 +186,7 @@ ScanlineScores score_scanline_detection(int min_neighbours, std::uint64_t seed) 
     }
     scores.deep_labelled =
         static_cast<double>(deep_labelled) / static_cast<double>(scores.deep_points);
-    const PointIndex all(scene.cloud.positions, SearchSpace::kXy);
-    const PointIndex marked(labelled, SearchSpace::kXy);
-    std::size_t covered = 0, found = 0;
-    std::vector<Neighbour> near;
-    for (const Eigen::Vector3d& sample : scene.truth->sample_outline(0.1 * s)) {
-        const Eigen::Vector3d local = sample - scene.cloud.origin;
-        all.radius_search(local, s, near);
-        if (near.empty()) continue;
-        ++covered;
-        marked.radius_search(local, s, near);
-        found += near.empty() ? 0 : 1;
-    }
-    scores.outline_coverage = static_cast<double>(found) / static_cast<double>(covered);
+    scores.outline_coverage = outline_coverage(*scene.truth, scene.cloud, s);
     return scores;
 }
 

@@ -1,5 +1,8 @@
 #include "opencl/runtime/kernel_args.hpp"
 
+#include <cmath>
+
+#include "lidar_refine/params.hpp"
 #include "opencl/runtime/cl_handle.hpp"
 
 namespace lidar_refine::opencl {
@@ -27,6 +30,12 @@ KernelArgs& KernelArgs::points(const PointField& positions, std::size_t count) {
 
 KernelArgs& KernelArgs::lists(const DeviceLists& lists) {
     return buffer(lists.offsets).buffer(lists.indices);
+}
+
+KernelArgs& KernelArgs::bilateral_weights(double sigma_f, double sigma_g_deg) {
+    const double influence = 1.0 - std::cos(degrees_to_radians(sigma_g_deg));
+    return value(static_cast<float>(1.0 / (sigma_f * sigma_f)))
+        .value(static_cast<float>(1.0 / influence));
 }
 
 }  // namespace lidar_refine::opencl

@@ -11,14 +11,12 @@ void upload_positions(cl_command_queue queue, const std::vector<Eigen::Vector3d>
                       PointField& field) {
     const std::size_t n = positions.size();
     std::vector<float> soa(6 * n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            for (std::size_t c = 0; c < 3; ++c) {
-                const double value = positions[i][static_cast<Eigen::Index>(c)];
-                const auto hi = static_cast<float>(value);
-                soa[c * n + i] = hi;
-                soa[(c + 3) * n + i] = static_cast<float>(value - static_cast<double>(hi));
-            }
+    parallel_for_each_point(n, [&](std::size_t i) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const double value = positions[i][static_cast<Eigen::Index>(c)];
+            const auto hi = static_cast<float>(value);
+            soa[c * n + i] = hi;
+            soa[(c + 3) * n + i] = static_cast<float>(value - static_cast<double>(hi));
         }
     });
     field.upload(queue, soa, n);
@@ -28,11 +26,9 @@ void upload_vectors(cl_command_queue queue, const std::vector<Eigen::Vector3d>& 
                     PointField& field) {
     const std::size_t n = vectors.size();
     std::vector<float> soa(3 * n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            for (std::size_t c = 0; c < 3; ++c) {
-                soa[c * n + i] = static_cast<float>(vectors[i][static_cast<Eigen::Index>(c)]);
-            }
+    parallel_for_each_point(n, [&](std::size_t i) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            soa[c * n + i] = static_cast<float>(vectors[i][static_cast<Eigen::Index>(c)]);
         }
     });
     field.upload(queue, soa, n);
@@ -43,11 +39,8 @@ void download_vectors(cl_command_queue queue, const PointField& field,
     const std::size_t n = field.size();
     const std::vector<float> soa = field.download(queue);
     out.resize(n);
-    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            out[i] = Eigen::Vector3d(soa[i], soa[n + i], soa[2 * n + i]);
-        }
-    });
+    parallel_for_each_point(
+        n, [&](std::size_t i) { out[i] = Eigen::Vector3d(soa[i], soa[n + i], soa[2 * n + i]); });
 }
 
 void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
@@ -62,18 +55,15 @@ void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size
     }
     // The first bad row by index, so the message does not depend on the thread count.
     std::atomic<std::size_t> bad_row{point_count};
-    parallel_for_chunks(point_count, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            bool bad = lists.offsets[i] > lists.offsets[i + 1];
-            for (std::int32_t k = lists.offsets[i]; !bad && k < lists.offsets[i + 1]; ++k) {
-                const std::int32_t id = lists.indices[static_cast<std::size_t>(k)];
-                bad = id < 0 || static_cast<std::size_t>(id) >= point_count;
-            }
-            if (bad) {
-                std::size_t seen = bad_row.load();
-                while (i < seen && !bad_row.compare_exchange_weak(seen, i)) {
-                }
-                return;
+    parallel_for_each_point(point_count, [&](std::size_t i) {
+        bool bad = lists.offsets[i] > lists.offsets[i + 1];
+        for (std::int32_t k = lists.offsets[i]; !bad && k < lists.offsets[i + 1]; ++k) {
+            const std::int32_t id = lists.indices[static_cast<std::size_t>(k)];
+            bad = id < 0 || static_cast<std::size_t>(id) >= point_count;
+        }
+        if (bad) {
+            std::size_t seen = bad_row.load();
+            while (i < seen && !bad_row.compare_exchange_weak(seen, i)) {
             }
         }
     });
