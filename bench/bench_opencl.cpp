@@ -4,7 +4,7 @@
 // Setup and the first kernel build stay outside the timed loops; every OpenCL pass ends with its
 // blocking read, so the queue is finished inside the loop. Counter `points/s` is per pass over
 // all points, in wall-clock time. The passes and the lists run on the tile sorted along the
-// Morton curve (host/morton_order.hpp); the whole step runs both in generation order (what
+// Morton curve (host/core/morton_order.hpp); the whole step runs both in generation order (what
 // the smoothing step does by itself) and with the Morton sort and its undoing inside the timing.
 //
 //   build/bench/bench_opencl --benchmark_counters_tabular=true
@@ -32,7 +32,7 @@ namespace lidar_refine {
 namespace {
 
 // The input of every pass: the tile after the reference's own earlier stages, with the lists
-// host/refine.cpp builds for each stage.
+// host/pipeline/smoothing_stages.cpp builds for each stage.
 struct Prepared {
     PointCloud raw;    // as generated: no normals
     PointCloud cloud;  // normals, roof blocks and labels from the reference

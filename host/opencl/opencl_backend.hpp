@@ -66,7 +66,7 @@ class OpenClBackend final : public ComputeBackend {
                          std::vector<Eigen::Vector3d>& positions_out,
                          std::vector<std::uint8_t>& followed_out) override;
 
-    // Up-sampling (host/opencl/upsampling_opencl.cpp).
+    // Up-sampling (opencl_backend.cpp: the serial algorithm on the host for now).
     PassCounts upsample_interior(PointCloud& cloud, const GapFillRule& rule) override;
     PassCounts upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                  const GapFillRule& rule) override;

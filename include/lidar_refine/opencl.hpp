@@ -82,8 +82,9 @@ bool opencl_required(const OpenClOptions& options);
 /// the device's limit, OpenClError when the device cannot be opened.
 ///
 /// Differs from the serial reference: computes in float32 on the local frame (algorithm.md D1), so
-/// results agree with the reference within the tolerances of tests/opencl_equivalence_test.cpp,
-/// and are byte-identical across runs, PoCL thread counts and work-group sizes.
+/// results agree with the reference within the tolerances of
+/// tests/opencl/opencl_equivalence_test.cpp, and are byte-identical across runs, PoCL thread counts
+/// and work-group sizes.
 std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options);
 
 /// `--backend auto`: the OpenCL backend when a device matches; otherwise, unless OpenCL is

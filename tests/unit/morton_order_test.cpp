@@ -1,5 +1,6 @@
-// The Morton (Z-order) sort of x-y (algorithm.md section 4, host/morton_order.cpp): a permutation
-// that keeps neighbours close in memory, a pure function of the positions, undone exactly.
+// The Morton (Z-order) sort of x-y (algorithm.md section 4, host/core/morton_order.cpp): a
+// permutation that keeps neighbours close in memory, a pure function of the positions, undone
+// exactly.
 
 #include "core/morton_order.hpp"
 
