@@ -37,10 +37,6 @@ using DynamicTree2d =
 
 constexpr std::size_t kLeafSize = 16;
 
-bool closer(const Neighbour& a, const Neighbour& b) {
-    return a.distance_sq < b.distance_sq || (a.distance_sq == b.distance_sq && a.index < b.index);
-}
-
 }  // namespace
 
 struct PointIndex::Impl {
@@ -77,7 +73,7 @@ struct PointIndex::Impl {
         if (static2d) radius_in(*static2d, query.data(), radius_sq, 0, out);
         if (dynamic3d) radius_in(*dynamic3d, query.data(), radius_sq, base, out);
         if (dynamic2d) radius_in(*dynamic2d, query.data(), radius_sq, base, out);
-        std::sort(out.begin(), out.end(), closer);
+        std::sort(out.begin(), out.end(), NeighbourOrder{});
     }
 
     template <class Tree>
@@ -140,7 +136,7 @@ void PointIndex::knn_search(const Eigen::Vector3d& query, std::size_t k,
     if (impl_->static2d) collect(*impl_->static2d, impl_->static_count, 0);
     if (impl_->dynamic3d) collect(*impl_->dynamic3d, dynamic_count, base);
     if (impl_->dynamic2d) collect(*impl_->dynamic2d, dynamic_count, base);
-    std::sort(out.begin(), out.end(), closer);
+    std::sort(out.begin(), out.end(), NeighbourOrder{});
     // Points tied with the k-th may lie beyond the candidates asked for; a radius query at the
     // k-th distance finds them all, so the tie-break by index is exact.
     if (out.size() > k && out[k - 1].distance_sq == out[k].distance_sq) {

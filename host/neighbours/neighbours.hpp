@@ -18,6 +18,15 @@ struct Neighbour {
     double distance_sq;  ///< metres squared, in the index's search space
 };
 
+/// The order of every query's answer: by distance, then by index. A function object, so that
+/// std::sort inlines it (a function pointer costs a third of a radius query).
+struct NeighbourOrder {
+    bool operator()(const Neighbour& a, const Neighbour& b) const {
+        return a.distance_sq < b.distance_sq ||
+               (a.distance_sq == b.distance_sq && a.index < b.index);
+    }
+};
+
 /// Which coordinates a PointIndex measures distances in.
 enum class SearchSpace {
     k3d,  ///< full 3D Euclidean distance

@@ -9,14 +9,17 @@
 namespace lidar_refine {
 
 SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& positions,
-                                           const SharedListRadii& radii)
-    : positions_(positions), index_(positions, SearchSpace::k3d), radii_(radii) {
+                                           const SharedListRadii& radii, RowSearch search)
+    : positions_(positions), radii_(radii) {
     const std::size_t n = positions.size();
     double keep = radii.boundary_radius;
     for (const double r : radii.radii) keep = std::max(keep, r);
     const std::size_t minimum = radii.boundary_minimum;
     // The same outer radius as radius_lists_with_minimum, widened to every derived radius.
     const double outer = std::max(keep, minimum > 0 ? radii.boundary_max_radius : keep);
+    if (search == RowSearch::kGrid && outer > 0.0 && GridIndex::fits(positions, outer)) {
+        grid_ = std::make_unique<GridIndex>(positions, outer);
+    }
     const double keep_sq = keep * keep;
     const double boundary_sq = radii.boundary_radius * radii.boundary_radius;
     const double boundary_outer = std::max(
@@ -29,7 +32,11 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
     within_.assign(radii.radii.size(), std::vector<std::int32_t>(n, 0));
     rows_ = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
         thread_local std::vector<Neighbour> found;
-        index_.radius_search(positions[i], outer, found);
+        if (grid_) {
+            grid_->radius_search(positions[i], outer, found);
+        } else {
+            tree().radius_search(positions[i], outer, found);
+        }
         bool boundary_open = true;
         for (const Neighbour& nb : found) {
             if (nb.index == i) {
@@ -49,6 +56,12 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
             row.push_back(static_cast<std::int32_t>(nb.index));
         }
     });
+}
+
+const PointIndex& SharedNeighbourLists::tree() const {
+    std::call_once(tree_once_,
+                   [&] { tree_ = std::make_unique<PointIndex>(positions_, SearchSpace::k3d); });
+    return *tree_;
 }
 
 const std::vector<std::int32_t>& SharedNeighbourLists::within(double radius) const {
@@ -89,7 +102,7 @@ NeighbourLists SharedNeighbourLists::radius_or_knn_lists(double radius, std::siz
             return;
         }
         // The row is too short (a sparse point): query as radius_or_knn_lists does.
-        append_radius_or_knn_row(index_, positions_[i], i, radius, k, row);
+        append_radius_or_knn_row(tree(), positions_[i], i, radius, k, row);
     });
 }
 

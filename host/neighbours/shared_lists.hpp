@@ -8,8 +8,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
+#include "neighbours/grid_index.hpp"
 #include "neighbours/neighbours.hpp"
 
 namespace lidar_refine {
@@ -22,11 +25,19 @@ struct SharedListRadii {
     std::size_t boundary_minimum = 0;  ///< 0: no minimum
 };
 
+/// How the rows are searched. Both give identical rows; the serial reference keeps the k-d tree
+/// (the oracle's own lists), the OpenCL engine takes the grid (docs/performance.md).
+enum class RowSearch {
+    kTree,  ///< PointIndex (nanoflann k-d tree)
+    kGrid,  ///< GridIndex (cell lists); the k-d tree only for rows that need a k-nearest query
+};
+
 class SharedNeighbourLists {
   public:
-    /// Builds the rows (one radius query per point). `positions` must outlive this object.
+    /// Builds the rows (one radius query per point). `positions` must outlive this object. A
+    /// grid that does not fit the points' extent (GridIndex::fits) falls back to the tree.
     SharedNeighbourLists(const std::vector<Eigen::Vector3d>& positions,
-                         const SharedListRadii& radii);
+                         const SharedListRadii& radii, RowSearch search = RowSearch::kTree);
 
     /// radius_lists_with_self of stage_lists.hpp; `radius` must be one of radii.radii.
     NeighbourLists radius_lists_with_self(double radius) const;
@@ -41,9 +52,13 @@ class SharedNeighbourLists {
 
   private:
     const std::vector<std::int32_t>& within(double radius) const;
+    // The k-d tree, built on first use when the rows come from the grid (from any thread).
+    const PointIndex& tree() const;
 
     const std::vector<Eigen::Vector3d>& positions_;
-    PointIndex index_;
+    std::unique_ptr<GridIndex> grid_;
+    mutable std::unique_ptr<PointIndex> tree_;
+    mutable std::once_flag tree_once_;
     SharedListRadii radii_;
     NeighbourLists rows_;                            // excluding the point itself
     std::vector<std::int32_t> self_slot_;            // where the point itself sorts in its row

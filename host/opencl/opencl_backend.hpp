@@ -28,6 +28,8 @@ class OpenClBackend final : public ComputeBackend {
     explicit OpenClBackend(const OpenClOptions& options);
 
     std::string name() const override;
+    /// The engine's lists come from the grid (host/neighbours/grid_index.hpp).
+    RowSearch row_search() const override { return RowSearch::kGrid; }
 
     void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
                           const NeighbourLists& neighbours,

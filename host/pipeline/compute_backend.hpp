@@ -27,6 +27,7 @@
 #include "lidar_refine/point_cloud.hpp"
 #include "lidar_refine/stages.hpp"
 #include "neighbours/neighbours.hpp"
+#include "neighbours/shared_lists.hpp"
 
 namespace lidar_refine {
 
@@ -67,6 +68,9 @@ struct FeatureCounts {
 
 class ComputeBackend : public Backend {
   public:
+    /// How the smoothing step searches the shared neighbour rows for this backend. The rows are
+    /// identical either way; the reference keeps its own k-d tree lists as the oracle.
+    virtual RowSearch row_search() const { return RowSearch::kTree; }
     /// algorithm.md D3 + docs/decisions.md: two passes. (1) PCA of each point with its `neighbours`
     /// (row i excludes i): centroid c_i, normal m_i = eigenvector of the smallest eigenvalue
     /// (oriented n_z >= 0, n_z = 0 resolved by x then y positive), residual e_i = that

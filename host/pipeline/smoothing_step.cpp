@@ -7,6 +7,7 @@
 
 #include "core/morton_order.hpp"
 #include "neighbours/shared_lists.hpp"
+#include "pipeline/compute_backend.hpp"
 #include "pipeline/stage_functions.hpp"
 #include "pipeline/stage_timer.hpp"
 
@@ -62,7 +63,8 @@ bool roof_needs_own_list(const RefineParams& p, bool smooth) {
 }
 
 InputPositionLists build_input_position_lists(const PointCloud& cloud, const RefineParams& p,
-                                              bool estimate_normals, bool smooth) {
+                                              bool estimate_normals, bool smooth,
+                                              RowSearch search) {
     SharedListRadii radii;
     radii.radii = {p.boundary.radius};
     if (smooth) {
@@ -73,7 +75,7 @@ InputPositionLists build_input_position_lists(const PointCloud& cloud, const Ref
     radii.boundary_radius = p.boundary.radius;
     radii.boundary_max_radius = p.boundary.max_radius;
     radii.boundary_minimum = boundary_candidate_minimum(p.boundary);
-    SharedNeighbourLists shared(cloud.positions, radii);
+    SharedNeighbourLists shared(cloud.positions, radii, search);
     InputPositionLists lists;
     if (estimate_normals) {
         lists.normals =
@@ -142,7 +144,8 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
     const bool estimate = !cloud.has_normals();
     InputPositionLists lists;
     stages.run("neighbour_lists", 1, [&] {
-        lists = build_input_position_lists(cloud, p, estimate, smooth);
+        lists =
+            build_input_position_lists(cloud, p, estimate, smooth, passes_of(backend).row_search());
         return std::size_t{0};
     });
     if (estimate) {

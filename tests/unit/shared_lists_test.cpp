@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
 #include "neighbours/stage_lists.hpp"
@@ -51,10 +53,10 @@ Case make_case(int variant) {
     return c;
 }
 
-class SharedListsTest : public ::testing::TestWithParam<int> {};
+class SharedListsTest : public ::testing::TestWithParam<std::tuple<int, RowSearch>> {};
 
 TEST_P(SharedListsTest, EveryDerivedListEqualsItsOwnBuilder) {
-    const Case c = make_case(GetParam());
+    const Case c = make_case(std::get<0>(GetParam()));
     const auto& positions = c.cloud.positions;
     const RefineParams& p = c.params;
     const auto minimum = 2 * static_cast<std::size_t>(p.boundary.min_neighbours);
@@ -65,7 +67,7 @@ TEST_P(SharedListsTest, EveryDerivedListEqualsItsOwnBuilder) {
     radii.boundary_radius = p.boundary.radius;
     radii.boundary_max_radius = p.boundary.max_radius;
     radii.boundary_minimum = minimum;
-    SharedNeighbourLists shared(positions, radii);
+    SharedNeighbourLists shared(positions, radii, std::get<1>(GetParam()));
     expect_same(shared.radius_or_knn_lists(p.normals.radius, k),
                 radius_or_knn_lists(positions, p.normals.radius, k), "normals");
     for (const double r : radii.radii) {
@@ -78,7 +80,10 @@ TEST_P(SharedListsTest, EveryDerivedListEqualsItsOwnBuilder) {
         "boundary candidates");
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SharedListsTest, ::testing::Values(0, 1, 2, 3));
+// The k-d tree (the reference's) and the grid (the engine's) must both give every builder's list.
+INSTANTIATE_TEST_SUITE_P(Scenes, SharedListsTest,
+                         ::testing::Combine(::testing::Values(0, 1, 2, 3),
+                                            ::testing::Values(RowSearch::kTree, RowSearch::kGrid)));
 
 TEST(SharedLists, UnknownRadiusIsRejected) {
     const Case c = make_case(0);
