@@ -199,8 +199,8 @@ void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
     Backend& b = backend(opencl);
     {
         PointCloud warm = prepared(100000).raw;
-        refine_point_cloud(warm, RefineParams{}, b, RefineSteps::smoothing_only())
-            .smoothing;  // kernels built before timing
+        refine_point_cloud(warm, RefineParams{}, b,
+                           RefineSteps::smoothing_only());  // kernels built before timing
     }
     std::size_t boundary_points = 0;
     for (auto _ : state) {

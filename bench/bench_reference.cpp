@@ -139,8 +139,7 @@ void BM_SmoothPointCloud(benchmark::State& state) {
     run_stage(state, [](lr::PointCloud& c, auto&, const lr::RefineParams&, lr::Backend& b) {
         c.normals.clear();
         c.labels.clear();
-        lr::refine_point_cloud(c, lr::RefineParams{}, b, lr::RefineSteps::smoothing_only())
-            .smoothing;
+        lr::refine_point_cloud(c, lr::RefineParams{}, b, lr::RefineSteps::smoothing_only());
     });
 }
 

@@ -72,7 +72,7 @@ TEST_P(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
         const SyntheticScene scene = figure9(c.fraction, c.seed);
         PointCloud cloud = scene.cloud;
         Backend& backend = this->backend();
-        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only());
         const EdgeScores e = score_edges(scene, cloud);
         ASSERT_GT(e.outer, 50u);
         ASSERT_GT(e.hole, 40u);

@@ -130,8 +130,7 @@ TEST_P(FeatureEnhance, RejectsGammaEnhanceNotBelowGamma) {
     params.spacing.spacing = scene.nominal_spacing;
     Backend& backend = this->backend();
     std::vector<Eigen::Vector3d> directions;
-    refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only(), {}, &directions)
-        .smoothing;
+    refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only(), {}, &directions);
     RefineParams resolved = params.resolve(scene.nominal_spacing);
     resolved.enhance.gamma_enhance = resolved.upsampling.gamma;
     try {

@@ -89,7 +89,7 @@ TEST_P(PositionSmoothingTest, HalvesTheInteriorDistanceOnThePaperScenes) {
         const SyntheticScene scene = make(c);
         PointCloud cloud = scene.cloud;
         Backend& backend = this->backend();
-        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only());
         expect_interior_halved(describe(c), scene, cloud);
     }
 }
@@ -156,7 +156,7 @@ TEST_P(PositionSmoothingTest, RidgePointsDoNotMoveAwayFromTheSurface) {
         ASSERT_EQ(clean.cloud.size(), scene.cloud.size());
         PointCloud cloud = scene.cloud;
         Backend& backend = this->backend();
-        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only()).smoothing;
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only());
         const RidgeBand r = ridge_band(scene, clean.cloud, cloud, c.ridge_along_x, c.ridge,
                                        2.0 * scene.nominal_spacing);
         ASSERT_GT(r.count, 50u);
