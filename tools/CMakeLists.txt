@@ -9,3 +9,10 @@ target_link_libraries(upsampling_tables PRIVATE lidar_refine::lidar_refine lidar
 target_compile_definitions(upsampling_tables PRIVATE
                            LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
 lidar_refine_set_warnings(upsampling_tables)
+
+# The roof-block table of docs/results.md (blocks, small blocks, boundary share on real data).
+add_executable(roof_blocks_table "${CMAKE_CURRENT_SOURCE_DIR}/roof_blocks_table.cpp")
+target_link_libraries(roof_blocks_table PRIVATE lidar_refine::lidar_refine)
+target_compile_definitions(roof_blocks_table PRIVATE
+                           LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
+lidar_refine_set_warnings(roof_blocks_table)
