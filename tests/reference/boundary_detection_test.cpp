@@ -5,9 +5,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <tuple>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -16,13 +19,13 @@ namespace {
 
 constexpr double kSpacing = 0.5;
 
-BoundaryDetection detect(PointCloud& cloud, const BoundaryParams& boundary, double s) {
+BoundaryDetection detect(PointCloud& cloud, const BoundaryParams& boundary, double s,
+                         Backend& backend) {
     RefineParams params;
     params.boundary = boundary;
     const RefineParams resolved = params.resolve(s);
-    auto backend = make_reference_backend();
-    estimate_normals(cloud, resolved.normals, *backend);
-    return detect_boundary(cloud, resolved.boundary, *backend);
+    estimate_normals(cloud, resolved.normals, backend);
+    return detect_boundary(cloud, resolved.boundary, backend);
 }
 
 bool on_outer_ring(const Eigen::Vector3d& p, int n) {
@@ -30,13 +33,23 @@ bool on_outer_ring(const Eigen::Vector3d& p, int n) {
     return p.x() < 1e-9 || p.y() < 1e-9 || p.x() > last - 1e-9 || p.y() > last - 1e-9;
 }
 
-class BoundaryRuleTest : public ::testing::TestWithParam<int> {
+// The literal (0) and the robust (24) minimum neighbourhood, on every backend.
+class BoundaryRuleTest : public ::testing::TestWithParam<std::tuple<int, testing::BackendKind>> {
   protected:
     BoundaryParams rule() const {
         BoundaryParams params;
-        params.min_neighbours = GetParam();
+        params.min_neighbours = std::get<0>(GetParam());
         return params;
     }
+    Backend& backend() { return testing::backend_of(std::get<1>(GetParam()), reference_); }
+    /// How far a gap may be off its exact value, radians: double, or the kernels' float32 (whose
+    /// decisions keep a margin of LR_GAP_TIE_MARGIN = 1e-5 rad from theta_c).
+    double angle_tolerance() const {
+        return std::get<1>(GetParam()) == testing::BackendKind::kReference ? 1e-9 : 1e-5;
+    }
+
+  private:
+    std::unique_ptr<Backend> reference_;
 };
 
 // An edge point of a grid sees neighbours in a half-plane only (gap 180 degrees); a point one
@@ -45,7 +58,7 @@ class BoundaryRuleTest : public ::testing::TestWithParam<int> {
 TEST_P(BoundaryRuleTest, GridSquareFlagsExactlyTheOuterRing) {
     constexpr int kN = 30;
     PointCloud cloud = testing::grid_cloud(kN, kN, kSpacing);
-    const BoundaryDetection detection = detect(cloud, rule(), kSpacing);
+    const BoundaryDetection detection = detect(cloud, rule(), kSpacing, backend());
     std::size_t flagged = 0;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         SCOPED_TRACE(i);
@@ -54,9 +67,9 @@ TEST_P(BoundaryRuleTest, GridSquareFlagsExactlyTheOuterRing) {
         flagged += detection.flags[i];
         // The reported statistic: pi on an edge, at most pi/2 inside, 3pi/2 at a corner.
         if (on_outer_ring(cloud.positions[i], kN)) {
-            EXPECT_GE(detection.largest_gap[i], 3.14159265 - 1e-9);
+            EXPECT_GE(detection.largest_gap[i], 3.14159265 - angle_tolerance());
         } else {
-            EXPECT_LE(detection.largest_gap[i], 3.14159265 / 2 + 1e-9);
+            EXPECT_LE(detection.largest_gap[i], 3.14159265 / 2 + angle_tolerance());
         }
     }
     EXPECT_EQ(flagged, 4u * (kN - 1));
@@ -74,7 +87,7 @@ TEST_P(BoundaryRuleTest, SquareWithHoleFlagsOuterRingAndRimOnly) {
         PointCloud cloud = testing::grid_cloud(kN, kN, kSpacing, {}, [&](double x, double y) {
             return (Eigen::Vector2d(x, y) - centre).norm() >= radius;
         });
-        detect(cloud, rule(), kSpacing);
+        detect(cloud, rule(), kSpacing, backend());
         std::size_t rim = 0;
         for (std::size_t i = 0; i < cloud.size(); ++i) {
             const Eigen::Vector3d& p = cloud.positions[i];
@@ -105,7 +118,7 @@ TEST_P(BoundaryRuleTest, HeightToleranceKeepsTheHigherBlockFromHidingTheLowerRim
     params.radius = 4.0;
     params.height_tolerance = 2.0;
     PointCloud cloud = testing::grid_cloud(kNx, kNy, 1.0, height);
-    detect(cloud, params, 1.0);
+    detect(cloud, params, 1.0, backend());
     auto flagged_at = [&](const PointCloud& c, double x, double y) {
         for (std::size_t i = 0; i < c.size(); ++i) {
             if (c.positions[i].x() == x && c.positions[i].y() == y) return is_boundary(c.labels[i]);
@@ -126,7 +139,7 @@ TEST_P(BoundaryRuleTest, HeightToleranceKeepsTheHigherBlockFromHidingTheLowerRim
     // Without the filter (h larger than the step) the step's rims disappear.
     params.height_tolerance = 10.0;
     PointCloud unfiltered = testing::grid_cloud(kNx, kNy, 1.0, height);
-    detect(unfiltered, params, 1.0);
+    detect(unfiltered, params, 1.0, backend());
     for (int j = 2; j < kNy - 2; ++j) {
         EXPECT_FALSE(flagged_at(unfiltered, 9.0, j));
         EXPECT_FALSE(flagged_at(unfiltered, 10.0, j));
@@ -146,11 +159,11 @@ TEST_P(BoundaryRuleTest, IsolatedPointsAreBoundary) {
         cloud.positions.emplace_back(x + kSpacing, 0.0, 0.0);
     }
     cloud.original_count = cloud.size();
-    const BoundaryDetection detection = detect(cloud, rule(), kSpacing);
+    const BoundaryDetection detection = detect(cloud, rule(), kSpacing, backend());
     for (std::size_t i = cloud.size() - 4; i < cloud.size(); ++i) {
         EXPECT_TRUE(is_boundary(cloud.labels[i]));
         EXPECT_EQ(detection.kept_count[i], 1);
-        EXPECT_DOUBLE_EQ(detection.largest_gap[i], 2.0 * 3.14159265358979323846);
+        EXPECT_NEAR(detection.largest_gap[i], 2.0 * 3.14159265358979323846, angle_tolerance());
     }
 }
 
@@ -171,7 +184,7 @@ ScanlineScores score_scanline_detection(int min_neighbours, std::uint64_t seed) 
     BoundaryParams params;
     params.min_neighbours = min_neighbours;
     const double s = scene.nominal_spacing;
-    detect(scene.cloud, params, s);
+    detect(scene.cloud, params, s, *make_reference_backend());
     const double r = params.beta * s;
 
     ScanlineScores scores;
@@ -234,12 +247,17 @@ TEST(BoundaryParamsTest, RejectsOutOfRangeValuesNamingTheField) {
     EXPECT_THROW(detect_boundary(cloud, BoundaryParams{}, *backend), InvalidParameter);
 }
 
-INSTANTIATE_TEST_SUITE_P(LiteralAndRobust, BoundaryRuleTest, ::testing::Values(0, 24),
-                         [](const ::testing::TestParamInfo<int>& rule) {
-                             return rule.param == 0
-                                        ? std::string("literal")
-                                        : "min_neighbours_" + std::to_string(rule.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    LiteralAndRobust, BoundaryRuleTest,
+    ::testing::Combine(::testing::Values(0, 24), ::testing::ValuesIn(testing::backend_kinds())),
+    [](const ::testing::TestParamInfo<BoundaryRuleTest::ParamType>& param_info) {
+        const int minimum = std::get<0>(param_info.param);
+        const std::string rule =
+            minimum == 0 ? std::string("literal") : "min_neighbours_" + std::to_string(minimum);
+        return rule + "_" +
+               (std::get<1>(param_info.param) == testing::BackendKind::kReference ? "reference"
+                                                                                  : "opencl");
+    });
 
 }  // namespace
 }  // namespace lidar_refine

@@ -20,12 +20,14 @@ std::string backend_kind_name(const ::testing::TestParamInfo<BackendKind>& info)
     return info.param == BackendKind::kReference ? "reference" : "opencl";
 }
 
-Backend& BackendTest::backend() {
+Backend& backend_of(BackendKind kind, std::unique_ptr<Backend>& owned) {
 #if LIDAR_REFINE_WITH_OPENCL
-    if (!is_reference()) return shared_opencl_backend();
+    if (kind == BackendKind::kOpenCl) return shared_opencl_backend();
 #endif
-    if (!reference_) reference_ = make_reference_backend();
-    return *reference_;
+    if (!owned) owned = make_reference_backend();
+    return *owned;
 }
+
+Backend& BackendTest::backend() { return backend_of(GetParam(), reference_); }
 
 }  // namespace lidar_refine::testing

@@ -7,7 +7,7 @@
 //   INSTANTIATE_BACKEND_TESTS(NormalSmoothingTest);
 //
 // Instances are named Backends/Suite.Test/reference and .../opencl; the sanitizer leg leaves
-// the opencl ones out by that name (PoCL is unreliable under ASan).
+// out every test whose name says opencl (PoCL is unreliable under ASan).
 
 #include <gtest/gtest.h>
 
@@ -31,6 +31,9 @@ void PrintTo(BackendKind kind, std::ostream* out);
 
 /// "reference" or "opencl", the instance name.
 std::string backend_kind_name(const ::testing::TestParamInfo<BackendKind>& info);
+
+/// The backend of `kind`: a fresh reference backend kept in `owned`, or the process's OpenCL one.
+Backend& backend_of(BackendKind kind, std::unique_ptr<Backend>& owned);
 
 class BackendTest : public ::testing::TestWithParam<BackendKind> {
   protected:
