@@ -34,8 +34,9 @@ void OpenClBackend::detect_boundary(const std::vector<Eigen::Vector3d>& position
     const std::size_t n = positions.size();
     require_size("detect_boundary: normals", normals.size(), n);
     cl_command_queue queue = begin_pass(positions);
-    upload_lists(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a);
-    upload_vectors(queue, normals, workspace_.vectors_a);
+    upload_rows(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a,
+                holders_.lists_a);
+    upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
     workspace_.ints_in.upload(queue, radius_prefix_counts(positions, neighbours, params.radius));
     workspace_.flags.resize(queue, n);
     workspace_.floats_a.resize(queue, n);

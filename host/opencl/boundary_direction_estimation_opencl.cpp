@@ -8,7 +8,8 @@ void OpenClBackend::estimate_boundary_directions(const std::vector<Eigen::Vector
                                                  std::vector<Eigen::Vector3d>& directions_out) {
     const std::size_t n = positions.size();
     cl_command_queue queue = begin_pass(positions);
-    upload_lists(queue, neighbours, n, "boundary directions: neighbour lists", workspace_.lists_a);
+    upload_rows(queue, neighbours, n, "boundary directions: neighbour lists", workspace_.lists_a,
+                holders_.lists_a);
     cl_kernel kernel = session_.kernel("boundary_direction_estimation");
     KernelArgs(kernel)
         .points(workspace_.positions, n)

@@ -13,11 +13,11 @@ void OpenClBackend::smooth_boundary_directions(const std::vector<Eigen::Vector3d
     const std::size_t n = positions.size();
     require_size("smooth_boundary_directions: directions", directions_in.size(), n);
     cl_command_queue queue = begin_pass(positions);
-    upload_vectors(queue, directions_in, workspace_.vectors_a);
-    upload_lists(queue, xy_neighbours, n, "smooth_boundary_directions: x-y lists",
-                 workspace_.lists_a);
-    upload_lists(queue, block_neighbours, n, "smooth_boundary_directions: block lists",
-                 workspace_.lists_b);
+    upload_field(queue, directions_in, workspace_.vectors_a, holders_.vectors_a);
+    upload_rows(queue, xy_neighbours, n, "smooth_boundary_directions: x-y lists",
+                workspace_.lists_a, holders_.lists_a);
+    upload_rows(queue, block_neighbours, n, "smooth_boundary_directions: block lists",
+                workspace_.lists_b, holders_.lists_b);
     cl_kernel kernel = session_.kernel("boundary_direction_smoothing");
     KernelArgs(kernel)
         .points(workspace_.positions, n)

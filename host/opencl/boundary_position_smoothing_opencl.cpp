@@ -17,12 +17,12 @@ void OpenClBackend::smooth_boundary_positions(const std::vector<Eigen::Vector3d>
     require_size("smooth_boundary_positions: normals", normals.size(), n);
     require_size("smooth_boundary_positions: directions", directions.size(), n);
     cl_command_queue queue = begin_pass(positions_in);
-    upload_vectors(queue, normals, workspace_.vectors_a);
-    upload_vectors(queue, directions, workspace_.vectors_b);
-    upload_lists(queue, xy_neighbours, n, "smooth_boundary_positions: x-y lists",
-                 workspace_.lists_a);
-    upload_lists(queue, block_neighbours, n, "smooth_boundary_positions: block lists",
-                 workspace_.lists_b);
+    upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
+    upload_field(queue, directions, workspace_.vectors_b, holders_.vectors_b);
+    upload_rows(queue, xy_neighbours, n, "smooth_boundary_positions: x-y lists", workspace_.lists_a,
+                holders_.lists_a);
+    upload_rows(queue, block_neighbours, n, "smooth_boundary_positions: block lists",
+                workspace_.lists_b, holders_.lists_b);
     cl_kernel kernel = session_.kernel("boundary_position_smoothing");
     KernelArgs(kernel)
         .points(workspace_.positions, n)

@@ -16,15 +16,15 @@ void OpenClBackend::follow_interior(const std::vector<Eigen::Vector3d>& before,
     cl_command_queue queue = begin_pass(before);
     std::vector<Eigen::Vector3d> moves(n);
     parallel_for_each_point(n, [&](std::size_t i) { moves[i] = after[i] - before[i]; });
-    upload_vectors(queue, moves, workspace_.vectors_a);
-    upload_lists(queue, boundary_neighbours, n, "follow_interior: boundary lists",
-                 workspace_.lists_a);
+    upload_field(queue, moves, workspace_.vectors_a, holders_.vectors_a);
+    upload_rows(queue, boundary_neighbours, n, "follow_interior: boundary lists",
+                workspace_.lists_c, holders_.lists_c);
     workspace_.ints_out.resize(queue, n);
     cl_kernel kernel = session_.kernel("interior_follow");
     KernelArgs(kernel)
         .points(workspace_.positions, n)
         .field(workspace_.vectors_a)
-        .lists(workspace_.lists_a)
+        .lists(workspace_.lists_c)
         .buffer(workspace_.ints_out);
     session_.enqueue(kernel, n);
     const std::vector<cl_int> chosen = workspace_.ints_out.download(queue);

@@ -9,7 +9,8 @@ void OpenClBackend::estimate_normals(const std::vector<Eigen::Vector3d>& positio
                                      std::vector<Eigen::Vector3d>& normals_out) {
     const std::size_t n = positions.size();
     cl_command_queue queue = begin_pass(positions);
-    upload_lists(queue, neighbours, n, "normals: neighbour lists", workspace_.lists_a);
+    upload_rows(queue, neighbours, n, "normals: neighbour lists", workspace_.lists_a,
+                holders_.lists_a);
     workspace_.floats_a.resize(queue, n);
     cl_kernel kernel = session_.kernel("normal_estimation");
     KernelArgs(kernel)

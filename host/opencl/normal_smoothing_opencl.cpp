@@ -13,8 +13,9 @@ void OpenClBackend::smooth_normals(const std::vector<Eigen::Vector3d>& positions
     const std::size_t n = positions.size();
     require_size("smooth_normals: normals", normals_in.size(), n);
     cl_command_queue queue = begin_pass(positions);
-    upload_vectors(queue, normals_in, workspace_.vectors_a);
-    upload_lists(queue, neighbours, n, "smooth_normals: neighbour lists", workspace_.lists_a);
+    upload_field(queue, normals_in, workspace_.vectors_a, holders_.vectors_a);
+    upload_rows(queue, neighbours, n, "smooth_normals: neighbour lists", workspace_.lists_a,
+                holders_.lists_a);
     cl_kernel kernel = session_.kernel("normal_smoothing");
     KernelArgs(kernel)
         .points(workspace_.positions, n)

@@ -1,6 +1,7 @@
 // The OpenCL backend's construction, its name and the factories of lidar_refine/opencl.hpp.
 #include "opencl/opencl_backend.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -34,11 +35,56 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
                                              boundary);
 }
 
+void OpenClBackend::hold_inputs(const std::vector<const void*>& inputs) {
+    held_ = inputs;
+    holders_ = Holders{};
+}
+
+void OpenClBackend::release_inputs() {
+    held_.clear();
+    holders_ = Holders{};
+}
+
+bool OpenClBackend::already_resident(const void* input, const void*& holder) const {
+    if (holder != nullptr && holder == input) return true;
+    holder = nullptr;
+    return false;
+}
+
+const void* OpenClBackend::holder_after_upload(const void* input) const {
+    return std::find(held_.begin(), held_.end(), input) != held_.end() ? input : nullptr;
+}
+
 cl_command_queue OpenClBackend::begin_pass(const std::vector<Eigen::Vector3d>& positions) {
     cl_command_queue queue = session_.queue();
     workspace_.prepare(queue, positions.size());
-    upload_positions(queue, positions, workspace_.positions);
+    // Another point count or stride lays the fields out anew: nothing in them is current.
+    if (positions.size() != prepared_count_ || workspace_.stride() != prepared_stride_) {
+        holders_ = Holders{};
+        prepared_count_ = positions.size();
+        prepared_stride_ = workspace_.stride();
+    }
+    if (!already_resident(&positions, holders_.positions)) {
+        upload_positions(queue, positions, workspace_.positions);
+        holders_.positions = holder_after_upload(&positions);
+    }
     return queue;
+}
+
+void OpenClBackend::upload_field(cl_command_queue queue,
+                                 const std::vector<Eigen::Vector3d>& vectors, PointField& field,
+                                 const void*& holder) {
+    if (already_resident(&vectors, holder)) return;
+    upload_vectors(queue, vectors, field);
+    holder = holder_after_upload(&vectors);
+}
+
+void OpenClBackend::upload_rows(cl_command_queue queue, const NeighbourLists& lists,
+                                std::size_t count, const std::string& what, DeviceLists& slot,
+                                const void*& holder) {
+    if (already_resident(&lists, holder)) return;
+    upload_lists(queue, lists, count, what, slot);
+    holder = holder_after_upload(&lists);
 }
 
 void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,

@@ -30,6 +30,10 @@ class OpenClBackend final : public ComputeBackend {
     std::string name() const override;
     /// The engine's lists come from the grid (host/neighbours/grid_index.hpp).
     RowSearch row_search() const override { return RowSearch::kGrid; }
+    /// Held inputs stay on the device between passes: a smoothing stage's lists and unchanged
+    /// fields are uploaded (and checked) once per stage instead of once per pass.
+    void hold_inputs(const std::vector<const void*>& inputs) override;
+    void release_inputs() override;
 
     void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
                           const NeighbourLists& neighbours,
@@ -78,14 +82,39 @@ class OpenClBackend final : public ComputeBackend {
                                    const GapFillRule& boundary) override;
 
   private:
+    // Which input each device slot holds, while that input is held (nullptr otherwise).
+    struct Holders {
+        const void* positions = nullptr;
+        const void* vectors_a = nullptr;
+        const void* vectors_b = nullptr;
+        const void* lists_a = nullptr;
+        const void* lists_b = nullptr;
+        const void* lists_c = nullptr;
+    };
+
     // Every pass starts so: the workspace sized for `positions` and the positions on the
     // device. Returns the queue the pass's other uploads go to.
     cl_command_queue begin_pass(const std::vector<Eigen::Vector3d>& positions);
+    // Uploads `vectors` into `field` / `lists` into `slot` unless the slot already holds them
+    // and they are held; `holder` tracks the slot.
+    void upload_field(cl_command_queue queue, const std::vector<Eigen::Vector3d>& vectors,
+                      PointField& field, const void*& holder);
+    void upload_rows(cl_command_queue queue, const NeighbourLists& lists, std::size_t count,
+                     const std::string& what, DeviceLists& slot, const void*& holder);
+    // Whether `input` is already in the slot `holder` tracks (true only for held inputs);
+    // otherwise clears the holder for the upload that follows.
+    bool already_resident(const void* input, const void*& holder) const;
+    // What the slot holds after an upload of `input`.
+    const void* holder_after_upload(const void* input) const;
     // Runs `kernel` over `count` points and downloads its 3-component output (vectors_out).
     void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
 
     Session session_;
     Workspace workspace_;
+    std::vector<const void*> held_;
+    Holders holders_;
+    std::size_t prepared_count_ = 0;
+    int prepared_stride_ = 0;
     // The engine has no up-sampling kernels yet (batched insertion, algorithm.md section 4): its
     // up-sampling runs the serial algorithm on the host, so both backends insert the same points.
     reference::ReferenceBackend host_upsampling_;

@@ -13,8 +13,9 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
     const std::size_t n = positions_in.size();
     require_size("smooth_positions: normals", normals.size(), n);
     cl_command_queue queue = begin_pass(positions_in);
-    upload_vectors(queue, normals, workspace_.vectors_a);
-    upload_lists(queue, neighbours, n, "smooth_positions: neighbour lists", workspace_.lists_a);
+    upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
+    upload_rows(queue, neighbours, n, "smooth_positions: neighbour lists", workspace_.lists_a,
+                holders_.lists_a);
     workspace_.floats_a.resize(queue, n);
     cl_kernel kernel = session_.kernel("position_smoothing");
     KernelArgs(kernel)

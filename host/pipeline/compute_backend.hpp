@@ -71,6 +71,13 @@ class ComputeBackend : public Backend {
     /// How the smoothing step searches the shared neighbour rows for this backend. The rows are
     /// identical either way; the reference keeps its own k-d tree lists as the oracle.
     virtual RowSearch row_search() const { return RowSearch::kTree; }
+
+    /// The caller's promise for the passes until release_inputs(): the arrays at these addresses
+    /// (point fields or neighbour lists) stay alive and unchanged, so a backend may keep them on
+    /// its device instead of uploading them for every pass (HeldInputs says it for a scope).
+    /// Default: keeps nothing.
+    virtual void hold_inputs(const std::vector<const void*>& inputs) { (void)inputs; }
+    virtual void release_inputs() {}
     /// algorithm.md D3 + docs/decisions.md: two passes. (1) PCA of each point with its `neighbours`
     /// (row i excludes i): centroid c_i, normal m_i = eigenvector of the smallest eigenvalue
     /// (oriented n_z >= 0, n_z = 0 resolved by x then y positive), residual e_i = that
@@ -177,6 +184,22 @@ class ComputeBackend : public Backend {
 
   protected:
     ComputeBackend() = default;
+};
+
+/// Holds `inputs` (hold_inputs) for the lifetime of the object: the iteration loops of the
+/// smoothing stages declare so what each pass reads unchanged.
+class HeldInputs {
+  public:
+    HeldInputs(ComputeBackend& backend, const std::vector<const void*>& inputs)
+        : backend_(backend) {
+        backend_.hold_inputs(inputs);
+    }
+    ~HeldInputs() { backend_.release_inputs(); }
+    HeldInputs(const HeldInputs&) = delete;
+    HeldInputs& operator=(const HeldInputs&) = delete;
+
+  private:
+    ComputeBackend& backend_;
 };
 
 /// The passes of a backend made by this library's factories (every Backend is a

@@ -87,6 +87,7 @@ void smooth_normals_with_lists(PointCloud& cloud, const NormalSmoothingParams& p
                                Backend& backend, const NeighbourLists& lists) {
     if (params.iterations == 0 || cloud.empty()) return;
     std::vector<Eigen::Vector3d> next;
+    const HeldInputs held(passes_of(backend), {&cloud.positions, &lists});
     for (int it = 0; it < params.iterations; ++it) {
         passes_of(backend).smooth_normals(cloud.positions, cloud.normals, lists, params, next);
         cloud.normals.swap(next);
@@ -109,6 +110,7 @@ std::size_t smooth_positions_with_lists(PointCloud& cloud, const PositionSmoothi
     if (params.iterations == 0 || cloud.empty()) return 0;
     const std::vector<Eigen::Vector3d> start = cloud.positions;
     std::vector<Eigen::Vector3d> next;
+    const HeldInputs held(passes_of(backend), {&cloud.normals, &lists});
     for (int it = 0; it < params.iterations; ++it) {
         passes_of(backend).smooth_positions(cloud.positions, cloud.normals, lists, params, next);
         cloud.positions.swap(next);
@@ -143,6 +145,8 @@ void smooth_boundary_directions(const PointCloud& cloud, std::vector<Eigen::Vect
     const BoundaryLists lists = build_boundary_lists(cloud.positions, boundary_flags(cloud),
                                                      cloud.roof_blocks, 0, params.radius);
     std::vector<Eigen::Vector3d> next;
+    const HeldInputs held(passes_of(backend),
+                          {&cloud.positions, &lists.xy_radius, &lists.block_xy_radius});
     for (int it = 0; it < params.iterations; ++it) {
         passes_of(backend).smooth_boundary_directions(cloud.positions, directions, lists.xy_radius,
                                                       lists.block_xy_radius, params, next);
@@ -178,6 +182,8 @@ BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
     std::vector<std::uint8_t> followed_any(cloud.size(), 0), followed;
     std::vector<Eigen::Vector3d> moved, next;
     ComputeBackend& passes = passes_of(backend);
+    const HeldInputs held(passes, {&cloud.normals, &directions, &lists.xy_radius,
+                                   &lists.block_xy_radius, &follow_lists});
     for (int it = 0; it < params.iterations; ++it) {
         passes.smooth_boundary_positions(cloud.positions, cloud.normals, directions,
                                          lists.xy_radius, lists.block_xy_radius, params, moved);

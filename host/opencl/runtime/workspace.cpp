@@ -12,6 +12,7 @@ Workspace::Workspace(cl_context context)
       vectors_out(context, 3),
       lists_a(context),
       lists_b(context),
+      lists_c(context),
       ints_in(context),
       ints_out(context),
       floats_a(context),

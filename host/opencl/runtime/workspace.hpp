@@ -28,6 +28,7 @@ struct Workspace {
     PointField vectors_out;
     DeviceLists lists_a;
     DeviceLists lists_b;
+    DeviceLists lists_c;      ///< the interior follow-up's, so boundary smoothing's stay resident
     Buffer<cl_int> ints_in;   ///< per-point int input
     Buffer<cl_int> ints_out;  ///< per-point int output
     Buffer<float> floats_a;   ///< per-point float output
