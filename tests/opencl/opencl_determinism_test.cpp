@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -98,6 +99,19 @@ TEST(OpenClDeterminism, WorkGroupSizesGiveTheSameBytes) {
         EXPECT_TRUE(refine_bytes(*testing::make_test_opencl_backend(size)) == reference_bytes)
             << "work-group size " << size << " differs from 64";
     }
+}
+
+// Inputs held on the device during one stage (hold_inputs) never leak into the next: a backend
+// that has just refined another cloud of the same size (whose arrays the allocator may well put
+// at the same addresses) gives the bytes of a fresh backend.
+TEST(OpenClDeterminism, HeldInputsDoNotOutliveTheirStage) {
+    const std::string fresh = refine_bytes(*testing::make_test_opencl_backend());
+    const auto reused = testing::make_test_opencl_backend();
+    PointCloud other = input_cloud();
+    for (Eigen::Vector3d& p : other.positions) p.z() += 0.3 * std::sin(p.x());
+    refine_point_cloud(other, RefineParams{}, *reused, RefineSteps::smoothing_only());
+    EXPECT_EQ(refine_bytes(*reused), fresh);
+    EXPECT_EQ(refine_bytes(*reused), fresh);
 }
 
 }  // namespace
