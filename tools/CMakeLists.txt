@@ -16,3 +16,8 @@ target_link_libraries(roof_blocks_table PRIVATE lidar_refine::lidar_refine)
 target_compile_definitions(roof_blocks_table PRIVATE
                            LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
 lidar_refine_set_warnings(roof_blocks_table)
+
+# The boundary table of docs/results.md (near-outline boundary error before and after).
+add_executable(boundary_table "${CMAKE_CURRENT_SOURCE_DIR}/boundary_table.cpp")
+target_link_libraries(boundary_table PRIVATE lidar_refine::lidar_refine lidar_refine::synth)
+lidar_refine_set_warnings(boundary_table)

@@ -183,6 +183,21 @@ std::string metrics_to_json(const SceneMetrics& m) {
     return out + "}";
 }
 
+OutlineError near_outline_error(const SceneTruth& truth, const std::vector<Eigen::Vector3d>& world,
+                                double reach) {
+    const std::vector<double> distances = map_parallel(
+        world.size(), [&](std::size_t k) { return truth.distance_to_outline(world[k]); });
+    OutlineError error;
+    double sum = 0.0;
+    for (const double d : distances) {
+        if (d > reach) continue;
+        ++error.count;
+        sum += d;
+    }
+    if (error.count > 0) error.mean = sum / static_cast<double>(error.count);
+    return error;
+}
+
 double outline_coverage(const SceneTruth& truth, const PointCloud& cloud, double spacing) {
     std::vector<Eigen::Vector3d> labelled;
     for (std::size_t i = 0; i < cloud.size(); ++i) {

@@ -88,6 +88,21 @@ const std::vector<SceneRecipe>& recipes() {
                  synth::make_flat_roof(synth::rectangle({0.0, 0.0}, {20.0, 20.0}), 10.0)};
          },
          false, false},
+        {"hip", "24 x 14 m hip roof, 30 deg, eaves at 10 m",
+         [] {
+             return std::vector<Roof>{
+                 synth::make_hip_roof({0.0, 0.0}, {24.0, 14.0}, 10.0, kPitchDegrees)};
+         },
+         false, false},
+        {"l-shape",
+         "flat L-shaped roof at 8 m (24 x 18 m less a 10 x 8 m corner) beside a flat block at 11 m "
+         "(a 3 m step)",
+         [] {
+             return std::vector<Roof>{
+                 synth::make_l_roof({0.0, 0.0}, {24.0, 18.0}, {10.0, 8.0}, 8.0),
+                 synth::make_flat_roof(synth::rectangle({24.0, 0.0}, {32.0, 10.0}), 11.0)};
+         },
+         false, false},
         {"tile", "ground + buildings (flat, gable, hip, L, two-level); ~100,000 points by default",
          nullptr, false, false},
     };

@@ -130,6 +130,15 @@ struct SceneMetrics {
 /// spacing and InputError for a malformed cloud.
 SceneMetrics evaluate_scene(const SceneTruth& truth, const PointCloud& cloud, double spacing);
 
+/// The near-outline boundary error: of `world` positions (metres, the scene's frame), those
+/// within `reach` metres (x-y) of the true outline, and their mean x-y distance to it.
+struct OutlineError {
+    std::size_t count = 0;  ///< positions within reach
+    double mean = 0.0;      ///< their mean x-y distance to the outline, metres; 0 when none
+};
+OutlineError near_outline_error(const SceneTruth& truth, const std::vector<Eigen::Vector3d>& world,
+                                double reach);
+
 /// The share of the true outline that boundary detection found: of the outline samples (every
 /// 0.1 `spacing`) with any point of `cloud` within `spacing` in x-y, the fraction with a point
 /// labelled boundary (kBoundary or kInsertedBoundary) within `spacing` in x-y. 0 when no sample

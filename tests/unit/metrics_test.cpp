@@ -57,6 +57,21 @@ TEST(MetricsTest, BoundaryDistancesToTheEdge) {
     EXPECT_NEAR(m.outside_fraction, 0.2, 1e-15);
 }
 
+TEST(MetricsTest, NearOutlineErrorKeepsPointsWithinReach) {
+    // The plane's outline is the square [0, 20]^2. Distances 0.3, 0.1 (outside), 0 and 2.5:
+    // with a reach of 1 m the last is left out, mean 0.4 / 3; with 3 m all four count.
+    const auto truth = plane_truth();
+    const std::vector<Eigen::Vector3d> world = {
+        {0.3, 5.0, 10.0}, {-0.1, 8.0, 10.0}, {20.0, 12.0, 10.0}, {10.0, 17.5, 10.0}};
+    const OutlineError near = near_outline_error(*truth, world, 1.0);
+    EXPECT_EQ(near.count, 3u);
+    EXPECT_NEAR(near.mean, 0.4 / 3.0, 1e-12);
+    const OutlineError all = near_outline_error(*truth, world, 3.0);
+    EXPECT_EQ(all.count, 4u);
+    EXPECT_NEAR(all.mean, 2.9 / 4.0, 1e-12);
+    EXPECT_EQ(near_outline_error(*truth, {}, 1.0).count, 0u);
+}
+
 TEST(MetricsTest, OutsideToleranceIsOneNanometre) {
     const auto truth = plane_truth();
     const PointCloud cloud = cloud_of({{20.0, 5.0, 10.0},

@@ -1,0 +1,116 @@
+// The boundary table of docs/results.md: how far the points labelled boundary lie from the true
+// outline, before and after refinement, on scenes with analytic truth in aerial scan lines.
+// Of the original points labelled boundary (labels 1 and 3 after the run) whose input position
+// lies within 2 r of the true outline: the mean x-y distance to it at their input and at their
+// output positions (after the smoothing step), and, after the whole pipeline, the same mean over
+// every point labelled boundary, inserted ones too; and the farthest any point lies outside the
+// true footprint (the largest over the seeds). Markdown on stdout; deterministic.
+//
+//   build/tools/boundary_table
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "lidar_refine/refine.hpp"
+#include "synth/synth.hpp"
+
+namespace lr = lidar_refine;
+
+namespace {
+
+constexpr int kSeeds = 3;
+
+struct Row {
+    double input = 0.0, smoothed = 0.0, refined = 0.0;
+    double outside_input = 0.0, outside_smoothed = 0.0;  // farthest outside the footprint, m
+};
+
+// The farthest x-y distance outside the true footprint of any point of `cloud`, metres.
+double farthest_outside(const lr::SceneTruth& truth, const lr::PointCloud& cloud) {
+    double farthest = 0.0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const Eigen::Vector3d w = cloud.world(i);
+        if (!truth.inside_footprint(w)) farthest = std::max(farthest, truth.distance_to_outline(w));
+    }
+    return farthest;
+}
+
+lr::SyntheticScene scene_of(const std::string& name, int seed) {
+    lr::SceneOptions options;
+    options.density = 25.0;
+    options.sampling = lr::Sampling::kScanlines;
+    options.noise_sigma = 0.25 / 5.0;  // 0.25 s at s = 0.2 m
+    options.holes = 2;
+    options.seed = static_cast<std::uint64_t>(seed);
+    return lr::make_scene(name, options);
+}
+
+// Input and output world positions of the original points labelled boundary in `cloud`.
+void boundary_positions(const lr::PointCloud& input, const lr::PointCloud& output,
+                        std::vector<Eigen::Vector3d>& before, std::vector<Eigen::Vector3d>& after) {
+    for (std::size_t i = 0; i < output.original_count; ++i) {
+        if (!lr::is_boundary(output.labels[i])) continue;
+        before.push_back(input.world(i));
+        after.push_back(output.world(i));
+    }
+}
+
+Row measure(const std::string& name, int seed) {
+    const lr::SyntheticScene scene = scene_of(name, seed);
+    const auto backend = lr::make_reference_backend();
+    lr::PointCloud smoothed = scene.cloud;
+    const lr::RefineReport report = lr::refine_point_cloud(smoothed, lr::RefineParams{}, *backend,
+                                                           lr::RefineSteps::smoothing_only());
+    const double reach = 2.0 * report.params.boundary.radius;
+    std::vector<Eigen::Vector3d> before, after;
+    boundary_positions(scene.cloud, smoothed, before, after);
+    // The same points at both positions: those whose input lies near the outline.
+    std::vector<Eigen::Vector3d> near_before, near_after;
+    for (std::size_t k = 0; k < before.size(); ++k) {
+        if (scene.truth->distance_to_outline(before[k]) > reach) continue;
+        near_before.push_back(before[k]);
+        near_after.push_back(after[k]);
+    }
+    Row row;
+    row.input = lr::near_outline_error(*scene.truth, near_before, reach).mean;
+    row.smoothed = lr::near_outline_error(*scene.truth, near_after, 1e300).mean;
+    row.outside_input = farthest_outside(*scene.truth, scene.cloud);
+    row.outside_smoothed = farthest_outside(*scene.truth, smoothed);
+
+    lr::PointCloud refined = scene.cloud;
+    lr::refine_point_cloud(refined, lr::RefineParams{}, *backend);
+    std::vector<Eigen::Vector3d> labelled;
+    for (std::size_t i = 0; i < refined.size(); ++i) {
+        if (lr::is_boundary(refined.labels[i])) labelled.push_back(refined.world(i));
+    }
+    row.refined = lr::near_outline_error(*scene.truth, labelled, reach).mean;
+    return row;
+}
+
+}  // namespace
+
+int main() {
+    std::printf(
+        "| scene (scan lines, 25 pts/m^2, noise 0.25 s, 2 holes; mean of seeds 1-%d) | input (m) "
+        "| after smoothing (m) | ratio | after the pipeline (m) | ratio | farthest outside: input, "
+        "smoothed (m) |\n",
+        kSeeds);
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (const char* name : {"hip", "l-shape", "two-blocks", "square-hole", "gable"}) {
+        Row mean;
+        for (int seed = 1; seed <= kSeeds; ++seed) {
+            const Row r = measure(name, seed);
+            mean.input += r.input / kSeeds;
+            mean.smoothed += r.smoothed / kSeeds;
+            mean.refined += r.refined / kSeeds;
+            mean.outside_input = std::max(mean.outside_input, r.outside_input);
+            mean.outside_smoothed = std::max(mean.outside_smoothed, r.outside_smoothed);
+        }
+        std::printf("| %s | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f, %.3f |\n", name, mean.input,
+                    mean.smoothed, mean.smoothed / mean.input, mean.refined,
+                    mean.refined / mean.input, mean.outside_input, mean.outside_smoothed);
+    }
+    return 0;
+}
