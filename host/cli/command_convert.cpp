@@ -28,6 +28,7 @@ int run_convert(const std::vector<std::string>& args) {
         throw UsageError("convert: expected INPUT OUTPUT, got " +
                          std::to_string(positional.size()) + " arguments");
     }
+    check_point_cloud_output(positional[1]);
     const PointCloud cloud = read_point_cloud(positional[0]);
     WriteOptions options;
     options.ply_binary = !ascii;

@@ -85,8 +85,10 @@ int run_refine(const std::vector<std::string>& args) {
     const bool classes_given = !options.classes.empty();
     const auto classes =
         classes_given ? parse_class_list(options.classes) : std::vector<std::uint8_t>{};
-    // Fail on an unwritable output before spending minutes on the input.
-    check_output_writable(positional[1]);
+    // Fail on an output that cannot be written (unknown format, a folder, no permission) before
+    // spending minutes on the input; the report too.
+    check_point_cloud_output(positional[1]);
+    if (!options.report_path.empty()) check_output_writable(options.report_path);
 
     const auto start = std::chrono::steady_clock::now();
     const PointCloud input = read_point_cloud(positional[0]);

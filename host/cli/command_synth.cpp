@@ -95,6 +95,7 @@ int run_synth(const std::vector<std::string>& args) {
         throw UsageError("synth: expected SCENE OUTPUT, got " + std::to_string(positional.size()) +
                          " arguments (see lidar-refine synth --help)");
     }
+    check_point_cloud_output(positional[1]);
     const SyntheticScene scene = make_scene(positional[0], options);
     write_point_cloud(positional[1], scene.cloud);
     if (!quiet) {

@@ -1,5 +1,6 @@
 // The only place that turns exceptions into exit codes: 0 success, 2 usage errors (including
 // parameters out of range), 1 input or runtime errors. Every error is one line on stderr.
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -9,6 +10,7 @@
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "lidar_refine/error.hpp"
+#include "lidar_refine/io.hpp"
 #include "lidar_refine/log.hpp"
 #include "lidar_refine/version.hpp"
 
@@ -35,12 +37,29 @@ int dispatch(const std::string& command, const std::vector<std::string>& args) {
     throw UsageError("unknown command '" + command + "' (see lidar-refine --help)");
 }
 
+// SIGINT, SIGTERM, SIGHUP: delete the temporaries of the outputs being written, then die of the
+// signal as usual (the exit status still says which). SIGXFSZ is ignored, so a write past the
+// file size limit fails with EFBIG, reported as a write error, and the temporary is removed.
+extern "C" void remove_temporaries_and_die(int signal_number) {
+    lidar_refine::remove_pending_temporaries();
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+}
+
+void install_signal_handlers() {
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+        std::signal(signal_number, remove_temporaries_and_die);
+    }
+    std::signal(SIGXFSZ, SIG_IGN);
+}
+
 // Keeps multi-line messages (a kernel build log) readable while the first line stays the summary.
 void print_error(const char* what) { std::fprintf(stderr, "lidar-refine: error: %s\n", what); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    install_signal_handlers();
     lidar_refine::set_log_sink([](lidar_refine::LogLevel level, const std::string& message) {
         if (level == lidar_refine::LogLevel::kWarning) {
             std::fprintf(stderr, "lidar-refine: warning: %s\n", message.c_str());

@@ -21,6 +21,7 @@ class AtomicFile {
     void commit();
 
   private:
+    int pending_slot_ = -1;  // where remove_pending_temporaries() finds the temporary
     std::string target_;
     std::string temporary_;
     std::ofstream stream_;

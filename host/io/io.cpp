@@ -61,6 +61,11 @@ void write_point_cloud(const std::string& path, const PointCloud& cloud,
     }
 }
 
+void check_point_cloud_output(const std::string& path) {
+    format_from_path(path);
+    check_output_writable(path);
+}
+
 FileSummary summarise_source(const PointCloud& cloud) {
     FileSummary summary;
     if (cloud.records && cloud.records->format) {

@@ -50,8 +50,13 @@ std::string read_file_bytes(const std::string& path, const char* component) {
     struct stat info {};
     if (::fstat(fd.get(), &info) != 0) throw_open_error(path, component, std::strerror(errno));
     if (S_ISDIR(info.st_mode)) throw_open_error(path, component, "it is a directory");
+    // A device or a pipe has no end to read to (/dev/zero would fill the memory).
+    if (!S_ISREG(info.st_mode)) {
+        throw IoError(std::string(component) + ": '" + path +
+                      "' is not a regular file (devices, pipes and sockets are not read)");
+    }
     std::string bytes;
-    if (S_ISREG(info.st_mode)) bytes.reserve(static_cast<std::size_t>(info.st_size));
+    bytes.reserve(static_cast<std::size_t>(info.st_size));
     char chunk[1 << 16];
     for (;;) {
         const ssize_t got = ::read(fd.get(), chunk, sizeof chunk);

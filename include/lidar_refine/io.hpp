@@ -46,9 +46,19 @@ void write_xyz(const std::string& path, const PointCloud& cloud, const WriteOpti
 /// file is complete or absent (reports, manifests). Throws IoError naming the file.
 void write_file_atomically(const std::string& path, const std::string& contents);
 
-/// Checks that `path` can be written, before the work that produces it: creates its temporary
-/// beside it and removes it again. Throws IoError naming the file.
+/// Checks that `path` can be written, before the work that produces it: it is not a folder, and
+/// its temporary can be created beside it (and is removed again). Throws IoError naming the
+/// file.
 void check_output_writable(const std::string& path);
+
+/// Deletes the temporaries of every output being written now. Async-signal-safe: a program's
+/// SIGINT / SIGTERM / SIGHUP handler calls it so that an interrupted write leaves no
+/// `<target>.tmp-<pid>` behind (the command line does). Outputs already renamed into place stay.
+void remove_pending_temporaries() noexcept;
+
+/// check_output_writable for a point cloud: also that the extension names a format this
+/// library writes. Throws IoError naming the file.
+void check_point_cloud_output(const std::string& path);
 
 /// What `lidar-refine info` reports about a file beyond the points themselves.
 struct FileSummary {

@@ -218,3 +218,70 @@ TEST(Cli, BackendChoiceMatchesTheBuild) {
 
 }  // namespace
 }  // namespace lidar_refine
+
+namespace lidar_refine {
+namespace {
+
+using testing::run_cli;
+using testing::TempDir;
+
+void expect_failure(const testing::CliResult& r, const std::string& fragment) {
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr: " << r.err;
+}
+
+// Outputs are checked before the input is read: an input that does not exist is never reached.
+TEST(CliOutputs, BadOutputsAreRefusedBeforeTheWork) {
+    TempDir dir("cli_outputs_first");
+    const std::string absent = dir.file("absent.ply");
+    expect_failure(run_cli("refine " + absent + " " + dir.file("out.foo")), "'.foo'");
+    expect_failure(run_cli("convert " + absent + " " + dir.file("out.foo")), "'.foo'");
+    std::filesystem::create_directory(dir.file("folder.ply"));
+    expect_failure(run_cli("refine " + absent + " " + dir.file("folder.ply")), "is a folder");
+    expect_failure(run_cli("refine " + absent + " " + dir.file("o.ply") + " --report " +
+                           dir.file("no/such/dir/r.json")),
+                   "r.json");
+    ASSERT_EQ(run_cli("synth plane " + dir.file("p.ply") + " --quiet").exit_code, 0);
+    // With a readable input too, an unwritable report stops the run before the output exists.
+    expect_failure(run_cli("refine " + dir.file("p.ply") + " " + dir.file("o.ply") +
+                           " --steps smooth --report " + dir.file("no/such/dir/r.json")),
+                   "r.json");
+    EXPECT_EQ(dir.listing(), "folder.ply\np.ply\n");
+}
+
+TEST(CliInputs, DevicesAndPipesAreNotRead) {
+    TempDir dir("cli_devices");
+    std::filesystem::create_symlink("/dev/zero", dir.file("zero.xyz"));
+    std::filesystem::create_symlink("/dev/zero", dir.file("zero.ply"));
+    expect_failure(run_cli("info " + dir.file("zero.xyz")), "zero.xyz' is not a regular file");
+    expect_failure(run_cli("info " + dir.file("zero.ply")), "zero.ply' is not a regular file");
+}
+
+// A write stopped by the file size limit (SIGXFSZ ignored, EFBIG reported) or by SIGTERM leaves
+// no temporary behind.
+TEST(CliOutputs, InterruptedWritesLeaveNothingBehind) {
+    TempDir dir("cli_interrupted");
+    ASSERT_EQ(run_cli("synth tile " + dir.file("big.ply") + " --points 200000 --quiet").exit_code,
+              0);
+    const auto limited = run_cli("convert " + dir.file("big.ply") + " " + dir.file("o.ply"),
+                                 "prlimit --fsize=200000");
+    expect_failure(limited, "o.ply");
+    EXPECT_EQ(dir.listing(), "big.ply\n");
+
+    // SIGTERM while the temporary exists: poll for it, then stop the process. The script exits
+    // 0 only when it saw the temporary and the tool died of the signal.
+    std::ofstream(dir.file("stop.sh"))
+        << "cd '" << dir.path() << "' || exit 3\n'" << LIDAR_REFINE_CLI_PATH
+        << "' synth tile t.ply --points 4000000 --quiet & pid=$!\n"
+        << "i=0\n"
+        << "while [ ! -e t.ply.tmp-$pid ] && [ $i -lt 6000 ]; do sleep 0.005; i=$((i+1)); done\n"
+        << "[ -e t.ply.tmp-$pid ] || exit 4\n"
+        << "kill -TERM $pid; wait $pid; [ $? -eq 143 ] || exit 5\n";
+    EXPECT_EQ(std::system(("sh '" + dir.file("stop.sh") + "'").c_str()), 0);
+    std::filesystem::remove(dir.file("stop.sh"));
+    const std::string listing = dir.listing();
+    EXPECT_EQ(listing.find(".tmp-"), std::string::npos) << listing;
+}
+
+}  // namespace
+}  // namespace lidar_refine
