@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <unordered_set>
 
 #include "io/text_io.hpp"
 #include "lidar_refine/error.hpp"
@@ -84,8 +86,17 @@ PlyType parse_type(const std::string& path, std::size_t line, std::string_view n
     return type;
 }
 
+// What parse_property needs of the element being declared, kept as its properties arrive so
+// that a header of n properties parses in O(n) (a linear search per property made 160,000
+// properties take 41 s).
+struct ElementBeingParsed {
+    std::unordered_set<std::string> names;
+    std::size_t record_size = 0;  // bytes of the scalar properties so far
+};
+
 void parse_property(const std::string& path, std::size_t line,
-                    const std::vector<std::string_view>& words, PlyHeader& header) {
+                    const std::vector<std::string_view>& words, PlyHeader& header,
+                    ElementBeingParsed& current) {
     if (header.elements.empty()) header_error(path, line, "property before any element");
     PlyProperty property;
     if (words.size() >= 2 && words[1] == "list") {
@@ -103,12 +114,13 @@ void parse_property(const std::string& path, std::size_t line,
         property.name = std::string(words[2]);
     }
     PlyElement& element = header.elements.back();
-    if (element.find(property.name) != nullptr) {
+    if (!current.names.insert(property.name).second) {
         header_error(
             path, line,
             "property '" + property.name + "' appears twice in element '" + element.name + "'");
     }
-    property.offset = element.record_size();
+    property.offset = current.record_size;
+    if (!property.is_list) current.record_size += ply_type_size(property.type);
     element.properties.push_back(std::move(property));
 }
 
@@ -265,6 +277,7 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& path) {
         throw IoError("ply: '" + path + "' is not a PLY file (its first line is not 'ply')");
     }
     PlyHeader header;
+    ElementBeingParsed current;
     bool have_format = false;
     std::size_t line_number = 1;
     std::size_t begin = first_end + 1;
@@ -294,8 +307,9 @@ PlyHeader parse_ply_header(const std::string& bytes, const std::string& path) {
             have_format = true;
         } else if (keyword == "element") {
             parse_element(path, line_number, words, header);
+            current = ElementBeingParsed{};
         } else if (keyword == "property") {
-            parse_property(path, line_number, words, header);
+            parse_property(path, line_number, words, header, current);
         } else if (all.find("end_header", begin) == std::string_view::npos) {
             // Binary data after a lost end_header reads as garbage keywords; name the real cause.
             throw IoError("ply: '" + path + "' header has no end_header line");
@@ -311,8 +325,15 @@ std::string PlySourceFormat::description() const {
     std::string text = encoding == PlyEncoding::kAscii ? "PLY ascii" : "PLY binary little endian";
     text += ", " + std::to_string(properties.size()) + " vertex properties";
     if (!carried.empty()) {
+        // A file may declare any number of properties; a summary names the first few.
+        constexpr std::size_t kNamed = 16;
         text += " (carried:";
-        for (const auto index : carried) text += " " + properties[index].name;
+        for (std::size_t k = 0; k < carried.size() && k < kNamed; ++k) {
+            text += " " + properties[carried[k]].name;
+        }
+        if (carried.size() > kNamed) {
+            text += " and " + std::to_string(carried.size() - kNamed) + " more";
+        }
         text += ")";
     }
     return text;

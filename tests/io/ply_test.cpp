@@ -397,6 +397,31 @@ TEST(Ply, PartialNormalsAreDroppedWithAWarning) {
     EXPECT_EQ(summarise_source(cloud).format, "PLY ascii, 5 vertex properties (carried: red)");
 }
 
+// A header of n properties parses in O(n) (a linear search per property made 160,000 take 41 s;
+// ctest's timeout bounds this test), and a summary names 16 carried properties and counts the
+// rest.
+TEST(Ply, HeadersWithVeryManyPropertiesParseAndSummariseBriefly) {
+    TempDir dir("ply_many_properties");
+    constexpr int kExtra = 100000;
+    std::string header = "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n";
+    std::string values = "1 2 3";
+    for (int i = 0; i < kExtra; ++i) {
+        header += "property uchar p" + std::to_string(i) + "\n";
+        values += " 7";
+    }
+    write_file(dir.file("many.ply"), ascii_header(header) + values + "\n");
+    const PointCloud cloud = read_ply(dir.file("many.ply"));
+    ASSERT_EQ(cloud.size(), 1u);
+    const std::string summary = summarise_source(cloud).format;
+    EXPECT_NE(summary.find("100003 vertex properties (carried: p0 p1"), std::string::npos)
+        << summary.substr(0, 200);
+    EXPECT_NE(summary.find("p15 and 99984 more)"), std::string::npos) << summary.substr(0, 200);
+    // The duplicate check still holds at that size.
+    write_file(dir.file("twice.ply"),
+               ascii_header(header + "property uchar p99999\n") + values + " 7\n");
+    EXPECT_THROW(read_ply(dir.file("twice.ply")), IoError);
+}
+
 // Every prefix and many single-byte corruptions of valid files are read or rejected with an
 // IoError; nothing else escapes (run under the sanitizers, this also checks every access).
 TEST(Ply, CorruptedFilesAreReadOrRejectedCleanly) {
