@@ -78,6 +78,8 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
         .field("spacing_estimated", s.spacing_estimated)
         .field("duplicate_points", s.duplicates)
         .field("normals_estimated", s.normals_estimated)
+        .field("normals_normalised", s.normals_normalised)
+        .field("normals_reestimated", s.normals_reestimated)
         .field("roof_blocks", s.roof_blocks)
         .field("boundary_points", s.boundary_points)
         .field("boundary_moved", s.boundary_moved)

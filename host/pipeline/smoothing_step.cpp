@@ -3,9 +3,12 @@
 
 #include "pipeline/smoothing_step.hpp"
 
+#include <cmath>
 #include <optional>
+#include <string>
 
 #include "core/morton_order.hpp"
+#include "lidar_refine/log.hpp"
 #include "neighbours/shared_lists.hpp"
 #include "pipeline/compute_backend.hpp"
 #include "pipeline/stage_functions.hpp"
@@ -14,10 +17,48 @@
 namespace lidar_refine {
 namespace {
 
+// The input's normals made usable before any stage reads them, so both backends see the same
+// data: non-unit normals are normalised (a normal of length 1e30 overflowed the float kernels),
+// zero ones are marked for estimation. Non-finite ones were refused by validate_point_cloud.
+struct NormalRepair {
+    std::size_t normalised = 0;
+    std::size_t zero_count = 0;
+};
+
+// Whether a (repaired) input normal must be estimated instead.
+bool is_zero_normal(const Eigen::Vector3d& n) { return !(n.stableNorm() > 1e-12); }
+
+NormalRepair repair_input_normals(PointCloud& cloud) {
+    NormalRepair repair;
+    if (!cloud.has_normals()) return repair;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        Eigen::Vector3d& n = cloud.normals[i];
+        const double length = n.stableNorm();  // no overflow for components near 1e300
+        if (is_zero_normal(n)) {
+            ++repair.zero_count;
+        } else if (std::abs(length - 1.0) > 1e-5) {  // float32 files are unit to ~1e-7
+            n /= length;
+            ++repair.normalised;
+        }
+    }
+    if (repair.normalised > 0) {
+        log_warning("refine: " + std::to_string(repair.normalised) +
+                    " input normals were not of unit length; they were normalised");
+    }
+    if (repair.zero_count > 0) {
+        log_warning("refine: " + std::to_string(repair.zero_count) +
+                    " input normals were zero; they are estimated from the points");
+    }
+    return repair;
+}
+
 // Fewer than 2 distinct points: no spacing, no neighbourhoods; every point is a boundary
 // point (D5: fewer than 3 neighbours) of block 0 with an upward normal unless it has one.
 void label_degenerate(PointCloud& cloud) {
     if (!cloud.has_normals()) cloud.normals.assign(cloud.size(), Eigen::Vector3d::UnitZ());
+    for (Eigen::Vector3d& n : cloud.normals) {
+        if (is_zero_normal(n)) n = Eigen::Vector3d::UnitZ();
+    }
     cloud.roof_blocks.assign(cloud.size(), 0);
     cloud.labels.assign(cloud.size(), PointLabel::kBoundary);
 }
@@ -115,6 +156,9 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
     report.backend = backend.name();
     report.point_count = cloud.size();
     StageTimer stages(report, progress);
+    const NormalRepair repair = repair_input_normals(cloud);
+    report.normals_normalised = repair.normalised;
+    report.normals_reestimated = repair.zero_count;
 
     SpacingEstimate spacing;
     stages.run("spacing", 1, [&] {
@@ -141,7 +185,7 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
     });
     // Normal estimation, roof blocks, boundary detection and normal smoothing move no point, so
     // they and position smoothing read the same positions: one search serves all of them.
-    const bool estimate = !cloud.has_normals();
+    const bool estimate = !cloud.has_normals() || repair.zero_count > 0;
     InputPositionLists lists;
     stages.run("neighbour_lists", 1, [&] {
         lists =
@@ -149,11 +193,17 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
         return std::size_t{0};
     });
     if (estimate) {
-        report.normals_estimated = true;
+        report.normals_estimated = !cloud.has_normals();
         stages.run("normal_estimation", 1, [&] {
+            // Estimated for every point; the input's usable normals are put back (in the
+            // Morton order the cloud is in now).
+            const std::vector<Eigen::Vector3d> input = std::move(cloud.normals);
             estimate_normals_with_lists(cloud, backend, lists.normals);
             lists.normals = NeighbourLists{};
-            return cloud.size();
+            for (std::size_t i = 0; i < input.size(); ++i) {
+                if (!is_zero_normal(input[i])) cloud.normals[i] = input[i];
+            }
+            return report.normals_estimated ? cloud.size() : repair.zero_count;
         });
     }
     stages.run("roof_blocks", 1, [&] {

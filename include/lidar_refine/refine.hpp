@@ -31,10 +31,12 @@ struct StageReport {
 struct SmoothingReport {
     std::string backend;  ///< Backend::name()
     std::size_t point_count = 0;
-    double spacing = 0.0;            ///< s used, metres
-    bool spacing_estimated = false;  ///< true when s came from estimate_spacing
-    std::size_t duplicates = 0;      ///< exact duplicate positions
-    bool normals_estimated = false;  ///< true when the input had no normals
+    double spacing = 0.0;                 ///< s used, metres
+    bool spacing_estimated = false;       ///< true when s came from estimate_spacing
+    std::size_t duplicates = 0;           ///< exact duplicate positions
+    bool normals_estimated = false;       ///< true when the input had no normals
+    std::size_t normals_normalised = 0;   ///< input normals not of unit length, normalised
+    std::size_t normals_reestimated = 0;  ///< input normals of length 0, estimated instead
     std::size_t roof_blocks = 0;
     std::size_t boundary_points = 0;
     std::size_t boundary_moved = 0;

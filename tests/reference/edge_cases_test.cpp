@@ -127,6 +127,35 @@ TEST_P(EdgeCasesTest, BadInputIsRejectedWithAClearMessage) {
                  InvalidParameter);
 }
 
+// Input normals are made usable before any stage runs, the same way for both backends: a
+// normal of length 2 or 1e30 is normalised (the result equals that of the unit normal), a zero
+// normal is estimated from the points and the others are kept; the report counts both.
+TEST_P(EdgeCasesTest, NonUnitAndZeroInputNormalsAreRepaired) {
+    PointCloud unit = testing::grid_cloud(20, 20, 0.5);
+    unit.normals.assign(unit.size(), Eigen::Vector3d::UnitZ());
+    PointCloud scaled = unit;
+    scaled.normals[3] *= 2.0;
+    scaled.normals[7] *= 1e30;
+    PointCloud zeroed = unit;
+    zeroed.normals[5] = Eigen::Vector3d::Zero();
+    zeroed.normals[9] = Eigen::Vector3d::Zero();
+
+    const SmoothingReport reference = smooth(unit, backend());
+    EXPECT_EQ(reference.normals_normalised, 0u);
+    EXPECT_EQ(reference.normals_reestimated, 0u);
+    const SmoothingReport normalised = smooth(scaled, backend());
+    EXPECT_EQ(normalised.normals_normalised, 2u);
+    EXPECT_EQ(scaled.positions, unit.positions);
+    EXPECT_EQ(scaled.normals, unit.normals);
+    const SmoothingReport estimated = smooth(zeroed, backend());
+    EXPECT_EQ(estimated.normals_reestimated, 2u);
+    EXPECT_FALSE(estimated.normals_estimated);  // the input had normals
+    expect_finite(zeroed, tolerance(1e-9));
+    // A flat grid's estimated normal is (0, 0, 1), as the kept ones are.
+    EXPECT_NEAR(zeroed.normals[5].z(), 1.0, tolerance(1e-9));
+    EXPECT_NEAR(zeroed.normals[9].z(), 1.0, tolerance(1e-9));
+}
+
 INSTANTIATE_BACKEND_TESTS(EdgeCasesTest);
 
 }  // namespace
