@@ -2,12 +2,11 @@
 // The interface every backend implements (the public Backend is its opaque handle): one
 // virtual call per pass over all points, and the up-sampling passes.
 //
-// Every smoothing call reads input arrays and writes separate output arrays (Jacobi, algorithm.md
-// D6), so the
-/// result does not depend on the order points are visited. Neighbourhoods arrive as CSR lists
-// built once by the host (host/pipeline/), indices into the same point arrays, each row sorted
-// by (distance, index). A backend never calls back into the host per point, so the OpenCL
-// backend implements each call as one float32 kernel over the same arrays.
+// Every smoothing call reads input arrays and writes separate output arrays (Jacobi,
+// algorithm.md D6), so the result does not depend on the order points are visited.
+// Neighbourhoods arrive as CSR lists built once by the host (host/pipeline/), indices into the same
+// point arrays, each row sorted by (distance, index). A backend never calls back into the host per
+// point, so the OpenCL backend implements each call as one float32 kernel over the same arrays.
 //
 // Parameters arrive resolved (RefineParams::resolve) and validated by host/pipeline: every
 // length in metres and > 0. Output vectors are resized by the backend to the point count.
