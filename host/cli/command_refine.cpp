@@ -93,6 +93,7 @@ int run_refine(const std::vector<std::string>& args) {
     const auto start = std::chrono::steady_clock::now();
     const PointCloud input = read_point_cloud(positional[0]);
     validate_point_cloud(input, positional[0]);
+    require_plausible_extent(input, positional[0]);
     const double read_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto selected = select_points_by_class(input, classes, classes_given);

@@ -1,6 +1,7 @@
 #include "lidar_refine/point_cloud.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "kernels/shared_types.h"
@@ -39,6 +40,10 @@ PointCloud make_point_cloud(std::vector<Eigen::Vector3d> world_positions) {
 }
 
 namespace {
+
+// Finite but absurd coordinates (a LAS scale of 1e300, values near 1e308) would overflow the
+// spacing estimate and every squared distance; no survey in metres spans this far.
+constexpr double kMaxExtent = 1e7;  // metres, 10,000 km
 
 void check_size(std::size_t actual, std::size_t expected, const char* what,
                 const std::string& context) {
@@ -80,6 +85,27 @@ void validate_point_cloud(const PointCloud& cloud, const std::string& context) {
     for (std::size_t i = 0; i < cloud.normals.size(); ++i) {
         if (!cloud.normals[i].allFinite()) {
             throw InputError(context + ": point " + std::to_string(i) + " has a non-finite normal");
+        }
+    }
+}
+
+void require_plausible_extent(const PointCloud& cloud, const std::string& context) {
+    if (cloud.empty()) return;
+    Eigen::Vector3d lo = cloud.positions.front(), hi = lo;
+    for (const Eigen::Vector3d& p : cloud.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    const char* const axes[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+        const double span = hi[a] - lo[a];
+        if (!(span <= kMaxExtent)) {
+            char range[160];
+            std::snprintf(range, sizeof range, "%g m along %s (from %g to %g)", span, axes[a],
+                          cloud.origin[a] + lo[a], cloud.origin[a] + hi[a]);
+            throw InputError(context + ": the points span " + range +
+                             ", more than 10,000 km: check the file's coordinates (LAS scale "
+                             "and offset)");
         }
     }
 }

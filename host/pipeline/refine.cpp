@@ -18,6 +18,7 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
         throw InvalidParameter("refine: no step selected (smooth, upsample, enhance)");
     }
     validate_point_cloud(cloud, "refine");
+    require_plausible_extent(cloud, "refine");
     const auto start = Clock::now();
     RefineReport report;
     report.input_points = cloud.size();

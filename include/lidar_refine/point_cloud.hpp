@@ -87,6 +87,12 @@ PointCloud make_point_cloud(std::vector<Eigen::Vector3d> world_positions);
 /// finite. Throws InputError naming the first offending point.
 void validate_point_cloud(const PointCloud& cloud, const std::string& context);
 
+/// Checks that the points span at most 10,000 km along each axis: finite but absurd coordinates
+/// (a LAS scale of 1e300, values near 1e308) would overflow the spacing and every distance.
+/// Throws InputError naming the span, prefixed by `context` (the file's path where there is
+/// one). refine_point_cloud checks it; the command line checks it naming the input file.
+void require_plausible_extent(const PointCloud& cloud, const std::string& context);
+
 /// Appends an inserted point: position (local frame), unit normal, label, and the index of the
 /// original point whose attributes it copies (the nearest one).
 void append_inserted_point(PointCloud& cloud, const Eigen::Vector3d& position,

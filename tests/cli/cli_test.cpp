@@ -249,6 +249,16 @@ TEST(CliOutputs, BadOutputsAreRefusedBeforeTheWork) {
     EXPECT_EQ(dir.listing(), "folder.ply\np.ply\n");
 }
 
+// Finite but absurd coordinates (values near 1e308, a LAS scale of 1e300) are refused naming
+// the input, instead of overflowing the spacing into "spacing (resolved) = inf".
+TEST(CliInputs, AbsurdExtentsAreRefusedNamingTheInput) {
+    TempDir dir("cli_absurd_extent");
+    std::ofstream(dir.file("huge.xyz")) << "0 0 0\n1 0 0\n0 1 0\n1e300 1 0\n";
+    const auto r = run_cli("refine " + dir.file("huge.xyz") + " " + dir.file("out.xyz"));
+    expect_failure(r, "huge.xyz: the points span 1e+300 m along x");
+    EXPECT_FALSE(testing::file_exists(dir.file("out.xyz")));
+}
+
 TEST(CliInputs, DevicesAndPipesAreNotRead) {
     TempDir dir("cli_devices");
     std::filesystem::create_symlink("/dev/zero", dir.file("zero.xyz"));
