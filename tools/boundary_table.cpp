@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -75,7 +76,9 @@ Row measure(const std::string& name, int seed) {
     }
     Row row;
     row.input = lr::near_outline_error(*scene.truth, near_before, reach).mean;
-    row.smoothed = lr::near_outline_error(*scene.truth, near_after, 1e300).mean;
+    row.smoothed =
+        lr::near_outline_error(*scene.truth, near_after, std::numeric_limits<double>::infinity())
+            .mean;
     row.outside_input = farthest_outside(*scene.truth, scene.cloud);
     row.outside_smoothed = farthest_outside(*scene.truth, smoothed);
 

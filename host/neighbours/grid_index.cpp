@@ -36,16 +36,19 @@ double cell_size_for(double max_radius) {
     return max_radius * kCellWidening + std::numeric_limits<double>::min();
 }
 
+// Whether the cell keys of extent `e` at cells `cell` wide fit below 2^62.
+bool extent_fits(const Extent& e, double cell) {
+    const double columns = std::floor((e.max_x - e.min_x) / cell) + 3.0;
+    const double rows = std::floor((e.max_y - e.min_y) / cell) + 3.0;
+    return std::isfinite(columns) && std::isfinite(rows) && columns * rows < kMaxCells;
+}
+
 }  // namespace
 
 bool GridIndex::fits(const std::vector<Eigen::Vector3d>& points, double max_radius) {
     if (points.empty()) return true;
     if (!(max_radius > 0.0) || !std::isfinite(max_radius)) return false;
-    const Extent e = extent_of(points);
-    const double cell = cell_size_for(max_radius);
-    const double columns = std::floor((e.max_x - e.min_x) / cell) + 3.0;
-    const double rows = std::floor((e.max_y - e.min_y) / cell) + 3.0;
-    return std::isfinite(columns) && std::isfinite(rows) && columns * rows < kMaxCells;
+    return extent_fits(extent_of(points), cell_size_for(max_radius));
 }
 
 GridIndex::GridIndex(const std::vector<Eigen::Vector3d>& points, double max_radius) {
@@ -55,10 +58,6 @@ GridIndex::GridIndex(const std::vector<Eigen::Vector3d>& points, double max_radi
     if (!(max_radius > 0.0) || !std::isfinite(max_radius)) {
         throw InvalidParameter("neighbours: grid radius must be finite and > 0 (got " +
                                std::to_string(max_radius) + ")");
-    }
-    if (!fits(points, max_radius)) {
-        throw InvalidParameter("neighbours: the points span too many grid cells for radius " +
-                               std::to_string(max_radius));
     }
     if (points.size() > std::numeric_limits<std::uint32_t>::max()) {
         throw InputError("neighbours: too many points for 32-bit indices");
@@ -70,6 +69,10 @@ GridIndex::GridIndex(const std::vector<Eigen::Vector3d>& points, double max_radi
         return;
     }
     const Extent e = extent_of(points);
+    if (!extent_fits(e, cell_size_)) {
+        throw InvalidParameter("neighbours: the points span too many grid cells for radius " +
+                               std::to_string(max_radius));
+    }
     // A margin of one cell on the low side keeps every query's x - 1 and y - 1 cells >= 0.
     min_x_ = e.min_x - cell_size_;
     min_y_ = e.min_y - cell_size_;

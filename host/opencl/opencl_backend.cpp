@@ -45,14 +45,8 @@ void OpenClBackend::release_inputs() {
     holders_ = Holders{};
 }
 
-bool OpenClBackend::already_resident(const void* input, const void*& holder) const {
-    if (holder != nullptr && holder == input) return true;
-    holder = nullptr;
-    return false;
-}
-
-const void* OpenClBackend::holder_after_upload(const void* input) const {
-    return std::find(held_.begin(), held_.end(), input) != held_.end() ? input : nullptr;
+bool OpenClBackend::is_held(const void* input) const {
+    return std::find(held_.begin(), held_.end(), input) != held_.end();
 }
 
 cl_command_queue OpenClBackend::begin_pass(const std::vector<Eigen::Vector3d>& positions) {
@@ -64,27 +58,21 @@ cl_command_queue OpenClBackend::begin_pass(const std::vector<Eigen::Vector3d>& p
         prepared_count_ = positions.size();
         prepared_stride_ = workspace_.stride();
     }
-    if (!already_resident(&positions, holders_.positions)) {
-        upload_positions(queue, positions, workspace_.positions);
-        holders_.positions = holder_after_upload(&positions);
-    }
+    upload_unless_resident(&positions, holders_.positions,
+                           [&] { upload_positions(queue, positions, workspace_.positions); });
     return queue;
 }
 
 void OpenClBackend::upload_field(cl_command_queue queue,
                                  const std::vector<Eigen::Vector3d>& vectors, PointField& field,
                                  const void*& holder) {
-    if (already_resident(&vectors, holder)) return;
-    upload_vectors(queue, vectors, field);
-    holder = holder_after_upload(&vectors);
+    upload_unless_resident(&vectors, holder, [&] { upload_vectors(queue, vectors, field); });
 }
 
 void OpenClBackend::upload_rows(cl_command_queue queue, const NeighbourLists& lists,
                                 std::size_t count, const std::string& what, DeviceLists& slot,
                                 const void*& holder) {
-    if (already_resident(&lists, holder)) return;
-    upload_lists(queue, lists, count, what, slot);
-    holder = holder_after_upload(&lists);
+    upload_unless_resident(&lists, holder, [&] { upload_lists(queue, lists, count, what, slot); });
 }
 
 void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,

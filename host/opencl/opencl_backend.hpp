@@ -101,11 +101,16 @@ class OpenClBackend final : public ComputeBackend {
                       PointField& field, const void*& holder);
     void upload_rows(cl_command_queue queue, const NeighbourLists& lists, std::size_t count,
                      const std::string& what, DeviceLists& slot, const void*& holder);
-    // Whether `input` is already in the slot `holder` tracks (true only for held inputs);
-    // otherwise clears the holder for the upload that follows.
-    bool already_resident(const void* input, const void*& holder) const;
-    // What the slot holds after an upload of `input`.
-    const void* holder_after_upload(const void* input) const;
+    bool is_held(const void* input) const;
+    // Runs `upload` unless the slot `holder` tracks already holds `input` (only held inputs are
+    // ever recorded, so an input that is not held is always uploaded).
+    template <class Upload>
+    void upload_unless_resident(const void* input, const void*& holder, Upload&& upload) {
+        if (holder == input) return;
+        holder = nullptr;  // the slot is being overwritten
+        upload();
+        holder = is_held(input) ? input : nullptr;
+    }
     // Runs `kernel` over `count` points and downloads its 3-component output (vectors_out).
     void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
 

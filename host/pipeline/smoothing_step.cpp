@@ -25,16 +25,19 @@ struct NormalRepair {
     std::size_t zero_count = 0;
 };
 
-// Whether a (repaired) input normal must be estimated instead.
-bool is_zero_normal(const Eigen::Vector3d& n) { return !(n.stableNorm() > 1e-12); }
+// Whether an input normal of this length must be estimated instead.
+bool is_zero_length(double length) { return !(length > 1e-12); }
+
+// stableNorm: no overflow for components near 1e300.
+bool is_zero_normal(const Eigen::Vector3d& n) { return is_zero_length(n.stableNorm()); }
 
 NormalRepair repair_input_normals(PointCloud& cloud) {
     NormalRepair repair;
     if (!cloud.has_normals()) return repair;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         Eigen::Vector3d& n = cloud.normals[i];
-        const double length = n.stableNorm();  // no overflow for components near 1e300
-        if (is_zero_normal(n)) {
+        const double length = n.stableNorm();
+        if (is_zero_length(length)) {
             ++repair.zero_count;
         } else if (std::abs(length - 1.0) > 1e-5) {  // float32 files are unit to ~1e-7
             n /= length;

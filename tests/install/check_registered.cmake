@@ -6,8 +6,9 @@ set(missing "")
 foreach(file IN LISTS files)
     get_filename_component(name "${file}" NAME_WE)
     string(REGEX REPLACE "_test$" "" stem "${name}")
-    string(FIND "${listing}" "${stem}" at)
-    if(at EQUAL -1)
+    # As a word of a list ("ITEMS a b c") or a path ("folder/name_test"), not as a substring of
+    # another test's name (las must not count as registered because las_errors is).
+    if(NOT listing MATCHES "[ \t\n(/]${stem}([ \t\n)]|_test)")
         list(APPEND missing "${file}")
     endif()
 endforeach()
