@@ -51,11 +51,14 @@ void unregister_pending(int slot) {
 AtomicFile::AtomicFile(std::string target)
     : target_(std::move(target)),
       temporary_(target_ + ".tmp-" + std::to_string(static_cast<long>(::getpid()))) {
+    // Registered before it exists: a signal between the two would otherwise leave it behind.
+    pending_slot_ = register_pending(temporary_);
     stream_.open(temporary_, std::ios::binary | std::ios::trunc);
     if (!stream_) {
-        throw IoError("output: cannot create '" + target_ + "': " + std::strerror(errno));
+        const int error = errno;
+        unregister_pending(pending_slot_);
+        throw IoError("output: cannot create '" + target_ + "': " + std::strerror(error));
     }
-    pending_slot_ = register_pending(temporary_);
 }
 
 AtomicFile::~AtomicFile() {
