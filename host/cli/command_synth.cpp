@@ -79,6 +79,14 @@ std::string scene_list() {
 
 }  // namespace
 
+void parse_scene_flags(const std::vector<std::string>& flags, SceneOptions& options) {
+    options.noise_sigma = -1.0;  // the scene's own default unless --noise is given
+    const auto positional = parse_arguments(flags, scene_options(options), "synth");
+    if (!positional.empty()) {
+        throw UsageError("synth: unexpected argument '" + positional[0] + "'");
+    }
+}
+
 int run_synth(const std::vector<std::string>& args) {
     SceneOptions options;
     options.noise_sigma = -1.0;  // the scene's own default unless --noise is given

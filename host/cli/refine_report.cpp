@@ -55,7 +55,7 @@ void write_upsampling(JsonWriter& json, const UpsamplingReport& u, const char* s
 
 }  // namespace
 
-void write_refine_report(const std::string& path, const RefineRun& run) {
+std::string format_refine_report(const RefineRun& run) {
     const RefineReport& r = run.refine;
     const SmoothingReport& s = r.smoothing;
     JsonWriter json;
@@ -117,7 +117,11 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
     json.begin_object().field("name", "write").field("seconds", run.write_seconds).end_object();
     json.end_array();
     json.end_object();
-    write_file_atomically(path, json.text() + "\n");
+    return json.text() + "\n";
+}
+
+void write_refine_report(const std::string& path, const RefineRun& run) {
+    write_file_atomically(path, format_refine_report(run));
 }
 
 void print_refine_summary(const RefineRun& run) {

@@ -19,6 +19,10 @@ struct RefineRun {
     RefineReport refine;  ///< what refine_point_cloud did, parameters used included
 };
 
+/// The run as JSON (one object, newline-terminated): what --report writes, and the Python
+/// package's report dict.
+std::string format_refine_report(const RefineRun& run);
+
 /// Writes the run as JSON to `path` (atomically).
 void write_refine_report(const std::string& path, const RefineRun& run);
 

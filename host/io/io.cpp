@@ -27,8 +27,10 @@ FileFormat format_from_path(const std::string& path) {
     if (ext == ".xyz" || ext == ".txt") return FileFormat::kXyz;
     if (ext == ".laz") {
         throw IoError("io: '" + path +
-                      "' is compressed LAS (LAZ), which is not supported; decompress it to .las "
-                      "first (for example with laszip or pdal translate)");
+                      "' is compressed LAS (LAZ), which is not supported here; the Python "
+                      "package reads and writes LAZ (pip install ./python, then python -m "
+                      "lidar_refine refine IN.laz OUT.laz), or decompress it to .las first (for "
+                      "example with laszip or pdal translate)");
     }
     throw IoError("io: '" + path + "' has an unknown extension '" + ext +
                   "' (supported: .las, .ply, .xyz, .txt)");

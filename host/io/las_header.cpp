@@ -165,7 +165,8 @@ void parse_point_format(const std::vector<std::uint8_t>& bytes, const std::strin
     if (format_byte & kCompressionBits) {
         throw IoError(where(path) + "point format byte " + std::to_string(format_byte) +
                       " has the compression bits set: compressed LAS (LAZ) is not supported; "
-                      "decompress it first (for example with laszip or pdal translate)");
+                      "decompress it first (for example with laszip or pdal translate), or read "
+                      "it with the Python package (python -m lidar_refine)");
     }
     if (format_byte > kMaxPointFormat) {
         throw IoError(where(path) + "unsupported point format " + std::to_string(format_byte) +

@@ -103,6 +103,7 @@ TEST(BadInput, UnknownAndCompressedExtensions) {
     const std::string compressed = read_error(laz);
     EXPECT_TRUE(contains(compressed, laz)) << compressed;
     EXPECT_TRUE(contains(compressed, "compressed LAS (LAZ), which is not supported")) << compressed;
+    EXPECT_TRUE(contains(compressed, "python -m lidar_refine refine IN.laz OUT.laz")) << compressed;
     EXPECT_EQ(dir.listing(), "cloud.pcd\ntile.LAZ\n");  // nothing was written for out.pcd
 }
 

@@ -1,0 +1,44 @@
+#pragma once
+// The work of `lidar-refine refine` between reading the input and writing the output: the
+// options checked, the points of the chosen classes selected, refined on the chosen backend and
+// merged back. The command line and the Python package both run it, so a cloud refined through
+// either gives the same points.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/refine_options.hpp"
+#include "cli/refine_report.hpp"
+#include "lidar_refine/backend.hpp"
+#include "lidar_refine/point_cloud.hpp"
+#include "lidar_refine/refine.hpp"
+
+namespace lidar_refine::cli {
+
+/// The options that can be checked before any input is read.
+struct CheckedRefineOptions {
+    RefineSteps steps;
+    std::vector<std::uint8_t> classes;  ///< empty: every point, or the default rule
+    bool classes_given = false;
+};
+
+/// Parses --steps, validates the parameters and parses --classes. Throws UsageError or
+/// InvalidParameter with the command line's messages.
+CheckedRefineOptions check_refine_options(const RefineCommandOptions& options);
+
+/// The steps of a --steps value (a comma list of smooth, upsample, enhance).
+RefineSteps parse_steps(const std::string& text);
+
+/// The backend --backend and --device ask for.
+std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options);
+
+/// Refines the points of `input` that `checked` selects and returns the whole cloud with them
+/// merged back (inserted points after the originals). Fills run.input_points,
+/// run.selected_points, run.output_points and run.refine.
+PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
+                                  const CheckedRefineOptions& checked, const ProgressSink& progress,
+                                  RefineRun& run);
+
+}  // namespace lidar_refine::cli
