@@ -8,7 +8,7 @@ packages=(
     libeigen3-dev libnanoflann-dev
     ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
     libgtest-dev libgmock-dev libbenchmark-dev
-    python3 python3-pip
+    python3 python3-pip python3-venv
 )
 
 missing=()

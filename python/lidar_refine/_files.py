@@ -1,0 +1,103 @@
+"""Files: refine_file() and `python -m lidar_refine`, the command line with LAZ."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
+
+from . import _core
+from ._api import _call
+from ._flags import StepsLike, run_flags
+from ._laz import compress, decompress, is_laz, scratch_folder
+
+
+def refine_file(
+    input: Union[str, os.PathLike],
+    output: Union[str, os.PathLike],
+    classes: Optional[Union[str, Iterable[int]]] = None,
+    steps: StepsLike = ("smooth", "upsample", "enhance"),
+    backend: str = "auto",
+    device: Optional[str] = None,
+    las_1_4: bool = False,
+    **params: float,
+) -> Dict[str, Any]:
+    """Refines a file into another: `lidar-refine refine INPUT OUTPUT` with LAZ as well as LAS,
+    PLY and XYZ. Every attribute of every original point is kept (only x, y, z change where a
+    point moved); inserted points get the synthetic flag and their nearest original's other
+    attributes; normals and labels are added as extra bytes in LAS 1.4 output (las_1_4=True
+    upgrades LAS 1.0-1.2 input to keep them). The output is written completely or not at all.
+    Parameters as refine(). Returns the JSON report as a dict."""
+    flags = run_flags(steps=steps, classes=classes, backend=backend, device=device, params=params)
+    if las_1_4:
+        flags.append("--las-1.4")
+    source, target = os.fspath(input), os.fspath(output)
+    with scratch_folder() as folder:
+        report_path = os.path.join(folder, "report.json")
+        args = _refine_args(source, target, folder) + flags + ["--quiet", "--report", report_path]
+        _call(_core.refine_file, args)
+        if is_laz(target):
+            compress(args[1], target)
+        with open(report_path, encoding="utf-8") as stream:
+            report = json.load(stream)
+    report["input"], report["output"] = source, target
+    return report
+
+
+def _refine_args(source: str, target: str, folder: str) -> List[str]:
+    """The paths the C++ library reads and writes: LAZ replaced by LAS in `folder`."""
+    library_source = decompress(source, folder) if is_laz(source) else source
+    if is_laz(target):
+        base = os.path.splitext(os.path.basename(target))[0]
+        library_target = os.path.join(folder, base + ".refined.las")
+    else:
+        library_target = target
+    return [library_source, library_target]
+
+
+def _flags_with_values() -> Dict[str, int]:
+    return {flag: len(values) for flag, values, _ in _core.refine_flags()}
+
+
+def _positions(args: Sequence[str], takes: Dict[str, int]) -> List[int]:
+    """Indices of the positional arguments in `args` (flags and their values skipped)."""
+    positions: List[int] = []
+    i = 0
+    while i < len(args):
+        if args[i].startswith("--"):
+            i += 1 + takes.get(args[i], 0)
+        else:
+            positions.append(i)
+            i += 1
+    return positions
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """`python -m lidar_refine COMMAND ...`: the command line, LAZ inputs and outputs of refine,
+    info and convert going through laspy. Returns the exit status (0, 1 error, 2 usage)."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0] not in ("refine", "info", "convert"):
+        return _core.run_command_line(args)
+    takes = _flags_with_values() if args[0] == "refine" else {}
+    positions = _positions(args[1:], takes)
+    laz_inputs = [p for p in positions[:1] if is_laz(args[1 + p])]
+    laz_outputs = [p for p in positions[1:2] if args[0] != "info" and is_laz(args[1 + p])]
+    if not laz_inputs and not laz_outputs:
+        return _core.run_command_line(args)
+    try:
+        with scratch_folder() as folder:
+            library_args = list(args)
+            for p in laz_inputs:
+                library_args[1 + p] = decompress(args[1 + p], folder)
+            for p in laz_outputs:
+                base = os.path.splitext(os.path.basename(args[1 + p]))[0]
+                library_args[1 + p] = os.path.join(folder, base + ".las")
+            status = _core.run_command_line(library_args)
+            if status == 0:
+                for p in laz_outputs:
+                    compress(library_args[1 + p], args[1 + p])
+            return status
+    except Exception as error:  # the library's messages, as the C++ command line prints them
+        print(f"lidar-refine: error: {error}", file=sys.stderr)
+        return 1
