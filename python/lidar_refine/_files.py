@@ -73,6 +73,21 @@ def _positions(args: Sequence[str], takes: Dict[str, int]) -> List[int]:
     return positions
 
 
+def _name_user_paths_in_report(args: List[str], positions: List[int]) -> None:
+    """The --report of a LAZ refine names the user's files, not the temporary LAS ones."""
+    if "--report" not in args[:-1] or len(positions) < 2:
+        return
+    path = args[args.index("--report") + 1]
+    with open(path, encoding="utf-8") as stream:
+        report = json.load(stream)
+    report["input"], report["output"] = args[1 + positions[0]], args[1 + positions[1]]
+    temporary = f"{path}.tmp-{os.getpid()}"
+    with open(temporary, "w", encoding="utf-8") as stream:
+        json.dump(report, stream, indent=1)
+        stream.write("\n")
+    os.replace(temporary, path)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """`python -m lidar_refine COMMAND ...`: the command line, LAZ inputs and outputs of refine,
     info and convert going through laspy. Returns the exit status (0, 1 error, 2 usage)."""
@@ -97,6 +112,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             if status == 0:
                 for p in laz_outputs:
                     compress(library_args[1 + p], args[1 + p])
+                    if "--quiet" not in args:
+                        print(f"laz: compressed through laspy -> {args[1 + p]}")
+                if args[0] == "refine":
+                    _name_user_paths_in_report(args, positions)
             return status
     except Exception as error:  # the library's messages, as the C++ command line prints them
         print(f"lidar-refine: error: {error}", file=sys.stderr)

@@ -3,6 +3,7 @@ point formats 1, 3, 6, 7 and 8 with extra bytes; the same points as the C++ comm
 
 from __future__ import annotations
 
+import json
 import sys
 
 import laspy
@@ -11,6 +12,12 @@ import pytest
 
 import lidar_refine as lr
 from conftest import run
+from laspy.vlrs.vlrlist import VLRList
+
+RD_NEW_WKT = ('PROJCS["Amersfoort / RD New",GEOGCS["Amersfoort",DATUM["Amersfoort",'
+              'SPHEROID["Bessel 1841",6377397.155,299.1528128]],PRIMEM["Greenwich",0],'
+              'UNIT["degree",0.0174532925199433]],PROJECTION["Oblique_Stereographic"],'
+              'UNIT["metre",1],AUTHORITY["EPSG","28992"]]')
 
 
 def survey_file(crop: laspy.LasData, point_format: int) -> laspy.LasData:
@@ -43,6 +50,11 @@ def survey_file(crop: laspy.LasData, point_format: int) -> laspy.LasData:
     las.quality = rng.integers(0, 65535, n)
     las.vlrs.append(laspy.VLR(user_id="survey_test", record_id=7, description="kept",
                               record_data=b"a VLR of the survey"))
+    if point_format >= 6:
+        las.vlrs.append(laspy.vlrs.known.WktCoordinateSystemVlr(RD_NEW_WKT))
+        las.header.global_encoding.wkt = True
+        las.evlrs = VLRList([laspy.VLR(user_id="survey_test", record_id=9, description="EVLR",
+                                       record_data=bytes(range(256)) * 4)])
     return las
 
 
@@ -80,6 +92,12 @@ def test_laz_round_trip_keeps_every_dimension(house_crop, tmp_path, point_format
     assert set(np.unique(np.asarray(after.label[n:]))) <= {2, 3}
     kept = [v for v in after.vlrs if v.user_id == "survey_test"]
     assert len(kept) == 1 and kept[0].record_data == b"a VLR of the survey"
+    if point_format >= 6:
+        wkt = [v for v in after.vlrs if isinstance(v, laspy.vlrs.known.WktCoordinateSystemVlr)]
+        assert len(wkt) == 1 and wkt[0].string == RD_NEW_WKT
+        assert after.header.global_encoding.wkt
+        assert [(e.user_id, e.record_id, e.record_data) for e in after.evlrs] == [
+            ("survey_test", 9, bytes(range(256)) * 4)]
 
 
 def test_laz_goes_the_way_of_the_command_lines_las(house_crop, tmp_path, cli):
@@ -113,6 +131,9 @@ def test_python_m_reads_and_writes_laz(house_crop, tmp_path):
                    "--steps", "smooth", "--backend", "serial", "--report", tmp_path / "r.json"])
     assert refined.returncode == 0, refined.stderr
     assert len(laspy.read(target).points) == len(house_crop.points)
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["input"] == str(source) and report["output"] == str(target)
+    assert "normal_smoothing" in [stage["name"] for stage in report["stages"]]
     bad = run([sys.executable, "-m", "lidar_refine", "refine", source, tmp_path / "x.laz",
                "--beta", "-3"])
     assert bad.returncode == 2 and "beta" in bad.stderr
