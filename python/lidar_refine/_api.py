@@ -16,7 +16,7 @@ from ._flags import StepsLike, parameter_flags, run_flags
 
 def _warn_from_library() -> None:
     for message in _core.take_warnings():
-        warnings.warn(message, RuntimeWarning, stacklevel=3)
+        warnings.warn(message, RuntimeWarning, stacklevel=4)
 
 
 def _call(function, *args):

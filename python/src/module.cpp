@@ -275,39 +275,34 @@ int run_command_line(const std::vector<std::string>& arguments) {
     return status;
 }
 
-// C++ exceptions as the classes of lidar_refine/_errors.py, messages unchanged.
+// Raises the exception class `kind` of lidar_refine/_errors.py with `message`.
+void set_python_error(const char* kind, const std::exception& error) {
+    const py::object errors = py::module_::import("lidar_refine._errors");
+    PyErr_SetString(errors.attr(kind).ptr(), error.what());
+}
+
+// C++ exceptions as the classes of lidar_refine/_errors.py, messages unchanged; others are
+// left to pybind11's own translation.
 void translate_exceptions(std::exception_ptr pending) {
-    const char* kind = nullptr;
-    std::string message;
     try {
         std::rethrow_exception(pending);
     } catch (const cli::UsageError& e) {
-        kind = "ParameterError";
-        message = e.what();
+        set_python_error("ParameterError", e);
     } catch (const InvalidParameter& e) {
-        kind = "ParameterError";
-        message = e.what();
+        set_python_error("ParameterError", e);
     } catch (const IoError& e) {
-        kind = "FileError";
-        message = e.what();
+        set_python_error("FileError", e);
     } catch (const InputError& e) {
-        kind = "InputError";
-        message = e.what();
+        set_python_error("InputError", e);
     } catch (const NoDeviceError& e) {
-        kind = "DeviceError";
-        message = e.what();
+        set_python_error("DeviceError", e);
     } catch (const OpenClError& e) {
-        kind = "DeviceError";
-        message = e.what();
+        set_python_error("DeviceError", e);
     } catch (const KernelBuildError& e) {
-        kind = "DeviceError";
-        message = e.what();
+        set_python_error("DeviceError", e);
     } catch (const Error& e) {
-        kind = "Error";
-        message = e.what();
+        set_python_error("Error", e);
     }
-    const py::object errors = py::module_::import("lidar_refine._errors");
-    PyErr_SetString(errors.attr(kind).ptr(), message.c_str());
 }
 
 }  // namespace
