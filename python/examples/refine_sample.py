@@ -19,7 +19,7 @@ default = here.parents[3] / "shared" / "data" / "real" / "house_lastools.las"
 source = Path(sys.argv[1]) if len(sys.argv) > 1 else default
 target = Path(sys.argv[2]) if len(sys.argv) > 2 else Path("refined_sample.laz")
 
-report = lr.refine_file(source, target)
+report = lr.refine_file(source, target, las_1_4=True)  # LAS 1.2 input: keep normals, labels
 print(f"{source.name}: {report['input_points']:,} points, {report['refined_points']:,} refined "
       f"on {report['backend']}, {report['inserted_points']:,} inserted -> {target}")
 print(f"  spacing {report['spacing_m']:.3f} m, {report['roof_blocks']} roof blocks, "
