@@ -48,12 +48,15 @@ def refine_file(
 def _refine_args(source: str, target: str, folder: str) -> List[str]:
     """The paths the C++ library reads and writes: LAZ replaced by LAS in `folder`."""
     library_source = decompress(source, folder) if is_laz(source) else source
-    if is_laz(target):
-        base = os.path.splitext(os.path.basename(target))[0]
-        library_target = os.path.join(folder, base + ".refined.las")
-    else:
-        library_target = target
+    library_target = _library_output(target, folder) if is_laz(target) else target
     return [library_source, library_target]
+
+
+def _library_output(target: str, folder: str) -> str:
+    """The LAS the library writes for the LAZ `target`: named apart from a decompressed input
+    of the same name."""
+    base = os.path.splitext(os.path.basename(target))[0]
+    return os.path.join(folder, base + ".output.las")
 
 
 def _flags_with_values() -> Dict[str, int]:
@@ -106,8 +109,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             for p in laz_inputs:
                 library_args[1 + p] = decompress(args[1 + p], folder)
             for p in laz_outputs:
-                base = os.path.splitext(os.path.basename(args[1 + p]))[0]
-                library_args[1 + p] = os.path.join(folder, base + ".las")
+                library_args[1 + p] = _library_output(args[1 + p], folder)
             status = _core.run_command_line(library_args)
             if status == 0:
                 for p in laz_outputs:

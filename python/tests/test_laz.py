@@ -126,7 +126,8 @@ def test_python_m_reads_and_writes_laz(house_crop, tmp_path):
     info = run([sys.executable, "-m", "lidar_refine", "info", source])
     assert info.returncode == 0, info.stderr
     assert "point format 3" in info.stdout
-    target = tmp_path / "out.laz"
+    (tmp_path / "out").mkdir()
+    target = tmp_path / "out" / "survey.laz"  # the input's name in another folder
     refined = run([sys.executable, "-m", "lidar_refine", "refine", source, target,
                    "--steps", "smooth", "--backend", "serial", "--report", tmp_path / "r.json"])
     assert refined.returncode == 0, refined.stderr
