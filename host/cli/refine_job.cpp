@@ -4,6 +4,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/class_selection.hpp"
+#include "lidar_refine/error.hpp"
 #include "lidar_refine/opencl.hpp"
 
 namespace lidar_refine::cli {
@@ -50,6 +51,9 @@ CheckedRefineOptions check_refine_options(const RefineCommandOptions& options) {
 PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
                                   const CheckedRefineOptions& checked, const ProgressSink& progress,
                                   RefineRun& run) {
+    if (input.empty()) {
+        throw InputError(run.input_path + ": the cloud has no points; there is nothing to refine");
+    }
     const auto selected = select_points_by_class(input, checked.classes, checked.classes_given);
     PointCloud work = select_points(input, selected);
     auto backend = make_backend(options);

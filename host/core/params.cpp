@@ -43,6 +43,22 @@ void check_resolved_length(const std::string& field, double value) {
 
 double or_default(double value, double fallback) { return value == 0.0 ? fallback : value; }
 
+// Resolved lengths relative to the spacing s: below kShortest * s a neighbourhood or a gap holds
+// no point (gamma 1e-7 inserted nothing), beyond kLongest * s it holds thousands (a row per
+// point of the whole roof); lengths that default to twice another may reach twice as far.
+constexpr double kShortest = 0.05;
+constexpr double kLongest = 20.0;
+
+void check_relative_length(const std::string& field, double value, double s,
+                           double longest = kLongest) {
+    if (!(value >= kShortest * s && value <= longest * s)) {
+        reject(field, value,
+               "[" + format_value(kShortest) + " s, " + format_value(longest) + " s] = [" +
+                   format_value(kShortest * s) + ", " + format_value(longest * s) +
+                   "] metres with s = " + format_value(s) + " m");
+    }
+}
+
 }  // namespace
 
 double degrees_to_radians(double degrees) { return degrees * kPi / 180.0; }
@@ -184,6 +200,17 @@ RefineParams RefineParams::resolve(double s) const {
         reject("enhance.gamma_enhance", out.enhance.gamma_enhance,
                "(0, gamma) with gamma = " + format_value(out.upsampling.gamma));
     }
+    check_relative_length("normals.radius", out.normals.radius, s);
+    check_relative_length("boundary.radius", out.boundary.radius, s);
+    check_relative_length("boundary.max_radius", out.boundary.max_radius, s, 2.0 * kLongest);
+    check_relative_length("normal_smoothing.radius", out.normal_smoothing.radius, s);
+    check_relative_length("position_smoothing.radius", out.position_smoothing.radius, s);
+    check_relative_length("boundary_direction_smoothing.radius", direction.radius, s);
+    check_relative_length("boundary_position_smoothing.radius", position.radius, s);
+    check_relative_length("interior_follow.radius", out.interior_follow.radius, s);
+    check_relative_length("upsampling.gamma", out.upsampling.gamma, s);
+    check_relative_length("upsampling.gamma_max", out.upsampling.gamma_max, s, 2.0 * kLongest);
+    check_relative_length("enhance.gamma_enhance", out.enhance.gamma_enhance, s);
     return out;
 }
 

@@ -129,7 +129,6 @@ PointCloud read_ply(const std::string& path) {
         }
     }
     const VertexRoles roles = resolve_roles(vertex, path);
-    if (vertex.count == 0) throw IoError("ply: '" + path + "' contains no points");
     if (vertex.count > std::numeric_limits<std::uint32_t>::max()) {
         throw IoError("ply: '" + path + "' declares " + std::to_string(vertex.count) +
                       " vertices; at most 2^32 - 1 are supported");

@@ -88,7 +88,7 @@ PointCloud read_xyz(const std::string& path) {
         world.emplace_back(values[0], values[1], values[2]);
         if (columns == kMaxColumns) normals.emplace_back(values[3], values[4], values[5]);
     }
-    if (world.empty()) throw IoError("xyz: '" + path + "' contains no points");
+    // No data line (an empty file, only comments): a valid cloud of 0 points, as written.
     PointCloud cloud = make_point_cloud(std::move(world));
     cloud.normals = std::move(normals);
     return cloud;

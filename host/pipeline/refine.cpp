@@ -5,6 +5,8 @@
 
 #include "core/timing.hpp"
 #include "lidar_refine/error.hpp"
+#include "lidar_refine/log.hpp"
+#include "pipeline/duplicate_collapse.hpp"
 #include "pipeline/smoothing_step.hpp"
 #include "pipeline/stage_timer.hpp"
 
@@ -23,9 +25,16 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
     RefineReport report;
     report.input_points = cloud.size();
     report.params = params;
+    const DuplicateCollapse collapse(cloud);
+    if (collapse.duplicates() > 0) {
+        log_warning("refine: " + std::to_string(collapse.duplicates()) +
+                    " points repeat the exact position of an earlier point; each position is "
+                    "refined once and its copies follow it");
+    }
     std::vector<Eigen::Vector3d> directions;
     report.smoothing =
         run_smoothing_step(cloud, params, backend, steps.smooth, progress, directions);
+    report.smoothing.duplicates += collapse.duplicates();
     report.smoothed = steps.smooth;
     report.smoothing_seconds = seconds_since(start);
     report.upsampled_points = cloud.size();
@@ -54,6 +63,9 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
         }
         report.output_points = cloud.size();
     }
+    collapse.expand(cloud, directions);
+    report.upsampled_points += collapse.duplicates();
+    report.output_points = cloud.size();
     report.total_seconds = seconds_since(start);
     if (boundary_directions) *boundary_directions = std::move(directions);
     return report;

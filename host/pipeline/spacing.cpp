@@ -5,7 +5,12 @@
 #include <cstdint>
 #include <utility>
 
+#include "core/constants.hpp"
+#include "core/validation.hpp"
+#include "lidar_refine/error.hpp"
+#include "lidar_refine/log.hpp"
 #include "lidar_refine/stages.hpp"
+#include "neighbours/neighbours.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -67,6 +72,65 @@ double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Ve
     return weighted * cell * cell;
 }
 
+// The neighbour-distance check of D2: a surface sampled at density 1 / s^2 has its k-th nearest
+// neighbour at about s * sqrt(k / pi) (0.89 s on a square lattice, about s on random and scan-line
+// samples, and the same on a wall, which the x-y area cannot see). The median over a fixed
+// sample of distinct points is not moved by a few far outliers.
+constexpr std::size_t kCheckNeighbour = 8;
+constexpr std::size_t kCheckSamples = 1024;
+// Beyond this ratio between the two estimates the area estimate is discarded: the check and the
+// area agree within 1.3x on every scene and real sample (docs/decisions.md, D2 check), while
+// degenerate footprints are off by 30x to 1e20x.
+constexpr double kDisagreement = 3.0;
+
+double neighbour_spacing(const std::vector<Eigen::Vector3d>& distinct) {
+    const PointIndex index(distinct, SearchSpace::k3d);
+    const std::size_t k = std::min(kCheckNeighbour, distinct.size() - 1);
+    const std::size_t stride = std::max<std::size_t>(1, distinct.size() / kCheckSamples);
+    std::vector<double> distances;
+    std::vector<Neighbour> found;
+    for (std::size_t i = 0; i < distinct.size(); i += stride) {
+        index.knn_search(distinct[i], k + 1, found);  // the point itself comes first
+        distances.push_back(std::sqrt(found.back().distance_sq));
+    }
+    const auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
+    std::nth_element(distances.begin(), middle, distances.end());
+    return *middle * std::sqrt(kPi / static_cast<double>(k));
+}
+
+// Replaces an area estimate the neighbour distances contradict (see kDisagreement).
+void check_against_neighbours(const std::vector<Eigen::Vector3d>& distinct,
+                              SpacingEstimate& estimate) {
+    estimate.neighbour_spacing = neighbour_spacing(distinct);
+    const double ratio = estimate.spacing / estimate.neighbour_spacing;
+    if (ratio <= kDisagreement && ratio >= 1.0 / kDisagreement) return;
+    log_warning("spacing: the x-y area gives " + format_value(estimate.spacing) +
+                " m but the neighbour distances give " +
+                format_value(estimate.neighbour_spacing) +
+                " m (a wall or a line seen from above, very few points, or far outliers?); "
+                "using " + format_value(estimate.neighbour_spacing) +
+                " m (--spacing sets it)");
+    estimate.spacing = estimate.neighbour_spacing;
+    estimate.from_neighbours = true;
+}
+
+// A given spacing far from the data's: every neighbourhood scales with it, so 1e9 m on a roof
+// made every row the whole cloud (gigabytes) and 1e-9 m made every row empty.
+void require_near_estimate(const SpacingParams& given, const PointCloud& cloud) {
+    constexpr double kFarthest = 100.0;
+    SpacingParams estimated = given;
+    estimated.spacing = 0.0;
+    const double s = estimate_spacing(cloud, estimated).spacing;
+    if (!(s > 0.0)) return;  // nothing to compare with (fewer than 2 distinct points)
+    const double ratio = given.spacing / s;
+    if (ratio <= kFarthest && ratio >= 1.0 / kFarthest) return;
+    throw InvalidParameter("params: spacing.spacing = " + format_value(given.spacing) +
+                           " m is " + format_value(ratio) + " times the estimated spacing " +
+                           format_value(s) + " m; a given spacing must be within " +
+                           format_value(kFarthest) +
+                           "x of the estimate (--force accepts it anyway)");
+}
+
 }  // namespace
 
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params) {
@@ -76,6 +140,7 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
         distinct_positions(cloud.positions, estimate.duplicates);
     estimate.distinct = points.size();
     if (params.spacing > 0.0) {
+        if (!params.force) require_near_estimate(params, cloud);
         estimate.spacing = params.spacing;
         return estimate;
     }
@@ -91,8 +156,10 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     const double box_area = extent.x() * extent.y();
     if (!(box_area > 0.0)) {
         // Points on an axis-aligned line (or a vertical one) cover no area: their spacing is
-        // the length per gap along the line.
+        // the length per gap along the line. An axis-aligned wall covers no area either, but
+        // spreads along two axes: its spacing is the neighbour distances'.
         estimate.spacing = extent.maxCoeff() / (count - 1.0);
+        if ((extent.array() > 0.0).count() > 1) check_against_neighbours(points, estimate);
         return estimate;
     }
     // Fixed point of s = sqrt(A(cell_factor * s) / N), starting from the bounding box, which
@@ -118,6 +185,7 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     }
     estimate.spacing = s;
     estimate.area = area;
+    check_against_neighbours(points, estimate);
     return estimate;
 }
 

@@ -7,7 +7,9 @@
 /// from the point spacing s" the way the paper does (r = beta * s, h = 2 s, gamma = s, ...);
 /// RefineParams::resolve(s) turns every such 0 into metres, and the backends only ever see
 /// resolved values. validate() throws InvalidParameter with a message of the form
-/// `params: boundary.theta_c_deg = 200 is outside (0, 360)`.
+/// `params: boundary.theta_c_deg = 200 is outside (0, 360)`. resolve(s) also bounds every
+/// resolved radius and gamma to [0.05 s, 20 s] (boundary.max_radius and gamma_max to 40 s):
+/// outside that a neighbourhood holds no point or the whole cloud.
 
 #include <cstddef>
 #include <string>
@@ -23,6 +25,10 @@ struct SpacingParams {
     /// Width of the occupancy grid cells, in spacings. Default 3. Valid: [1, 20]. Larger cells
     /// tolerate sparser or more irregular sampling but overstate the area along the outline.
     double cell_factor = 3.0;
+    /// Accept a given `spacing` more than 100x away from the estimate (the command line's
+    /// --force). Default false: such a spacing is an InvalidParameter, since every
+    /// neighbourhood scales with it (1e9 m on a roof made each row the whole cloud).
+    bool force = false;
 
     void validate() const;
 };

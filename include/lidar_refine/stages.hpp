@@ -49,13 +49,21 @@ struct SpacingEstimate {
     double area = 0.0;           ///< occupied x-y area, square metres
     std::size_t duplicates = 0;  ///< points whose position equals an earlier point's exactly
     std::size_t distinct = 0;    ///< point count minus duplicates
+    /// The spacing the neighbour distances show (median over a sample of distinct points of the
+    /// distance to the 8th nearest, times sqrt(pi / 8)), metres; 0 when not computed.
+    double neighbour_spacing = 0.0;
+    /// Whether `spacing` is neighbour_spacing because the area estimate disagreed with it by
+    /// more than 3x (a wall or a line in x-y, a handful of points, far outliers); warned.
+    bool from_neighbours = false;
 };
 
 /// algorithm.md D2: s = sqrt(A / N) with A the area of the occupied cells of an x-y grid of width
 /// params.cell_factor * s (a fixed point found by iteration from the bounding box) and N the
 /// number of distinct positions. Duplicates add no sampling, so they are counted and left out of
 /// N. Clouds with fewer than 2 distinct positions give spacing 0. When params.spacing > 0 it is
-/// returned as the spacing (duplicates are still counted). Does not depend on point order.
+/// returned as the spacing (duplicates are still counted). The estimate is checked against the
+/// neighbour distances and replaced by them, with a warning, where the two disagree by more than
+/// 3x (D2). Does not depend on point order.
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params);
 
 /// algorithm.md D3: fills cloud.normals by PCA over the k nearest points (N_r(p) when larger); each

@@ -86,7 +86,8 @@ def refine(
         beta, height_tolerance (m), theta_c_deg, sigma_g_deg, normal_k, normal_iterations,
         position_iterations, boundary_direction_iterations, boundary_position_iterations,
         gamma (m), gamma_max (m), gamma_enhance (m), theta_min_deg, max_insertions,
-        min_separation, enhance_min_separation. Defaults as `lidar-refine refine --help`.
+        min_separation, enhance_min_separation; force=True accepts a spacing more than 100x
+        from the estimate. Defaults as `lidar-refine refine --help`.
 
     The GIL is released while the library works. Raises ParameterError, InputError or
     DeviceError with the library's messages; the library's warnings become RuntimeWarnings.

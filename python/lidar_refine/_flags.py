@@ -20,13 +20,18 @@ def _name_of(flag: str) -> str:
 
 
 @lru_cache(maxsize=None)
-def parameter_help() -> Dict[str, Tuple[str, str]]:
-    """Every algorithm parameter: its keyword, (its flag, its help text)."""
+def _parameters() -> Dict[str, Tuple[str, str, bool]]:
     return {
-        _name_of(flag): (flag, text)
+        _name_of(flag): (flag, text, not values)
         for flag, values, text in _core.refine_flags()
-        if flag not in _NOT_PARAMETERS and values
+        if flag not in _NOT_PARAMETERS
     }
+
+
+def parameter_help() -> Dict[str, Tuple[str, str]]:
+    """Every algorithm parameter: its keyword, (its flag, its help text). Switches (force)
+    take True or False, the others a number."""
+    return {name: (flag, text) for name, (flag, text, _) in _parameters().items()}
 
 
 def _value_text(name: str, value: object) -> str:
@@ -39,14 +44,21 @@ def _value_text(name: str, value: object) -> str:
 
 def parameter_flags(params: Mapping[str, object]) -> List[str]:
     """The flags of `params` (keyword -> number), in a stable order."""
-    known = parameter_help()
+    known = _parameters()
     flags: List[str] = []
     for name in sorted(params):
         if name not in known:
             raise ParameterError(
                 f"unknown parameter '{name}' (parameters: {', '.join(sorted(known))})"
             )
-        flags += [known[name][0], _value_text(name, params[name])]
+        flag, _, switch = known[name]
+        value = params[name]
+        if switch:
+            if not isinstance(value, bool):
+                raise ParameterError(f"{name}: expected True or False, got {value!r}")
+            flags += [flag] if value else []
+        else:
+            flags += [flag, _value_text(name, value)]
     return flags
 
 

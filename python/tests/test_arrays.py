@@ -78,6 +78,14 @@ def test_parameters_are_the_command_lines_with_its_messages(gable, cli, tmp_path
         lr.refine(xyz, steps="smooth,sharpen")
     with pytest.raises(lr.ParameterError, match="--backend"):
         lr.refine(xyz, backend="gpu")
+    with pytest.raises(lr.ParameterError, match=r"upsampling.gamma = 1e-07 is outside \[0.05 s"):
+        lr.refine(xyz, gamma=1e-7)
+    with pytest.raises(lr.ParameterError, match="within 100x of the estimate"):
+        lr.refine(xyz, spacing=1e9)
+    with pytest.raises(lr.ParameterError, match="force: expected True or False"):
+        lr.refine(xyz, spacing=1e9, force=1)
+    forced = lr.refine(xyz, steps="smooth", backend="serial", spacing=150.0, force=True)
+    assert forced.report["spacing_m"] == 150.0
     # Parameters take effect: fewer passes move the points less far from the input.
     one = lr.refine(xyz, steps="smooth", backend="serial", normal_iterations=1, position_iterations=1)
     eight = lr.refine(xyz, steps="smooth", backend="serial")
@@ -116,7 +124,8 @@ def test_bad_companions_raise_input_errors(gable):
 def test_tiny_and_duplicate_clouds_finish_with_defined_results():
     one = lr.refine(np.array([[1.0, 2.0, 3.0]]), backend="serial")
     assert one.xyz.shape == (1, 3) and one.labels.tolist() == [lr.BOUNDARY]
-    same = lr.refine(np.ones((50, 3)), backend="serial")
+    with pytest.warns(RuntimeWarning, match="49 points repeat the exact position"):
+        same = lr.refine(np.ones((50, 3)), backend="serial")
     np.testing.assert_array_equal(same.xyz[:50], np.ones((50, 3)))
     assert same.report["duplicate_points"] == 49
 

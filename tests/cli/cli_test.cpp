@@ -175,6 +175,28 @@ TEST(CliRefine, RefusesBadStepsAndParameters) {
     EXPECT_FALSE(file_exists(dir.file("o.ply")));
 }
 
+// In-range values that used to explode or do nothing are usage errors naming the range: a
+// spacing 2e9 times the data's (every row the whole cloud), gamma 1e-7 (nothing inserted),
+// gamma_enhance 0.01 on a 0.5 m roof (minutes). --force accepts a far spacing.
+TEST(CliRefine, LengthsFarFromTheSpacingAreRefused) {
+    TempDir dir("cli_refine_lengths");
+    ASSERT_EQ(run_cli("synth plane " + dir.file("p.ply") + " --density 1 --quiet").exit_code, 0);
+    const std::string refine = "refine " + dir.file("p.ply") + " " + dir.file("o.ply");
+    const auto far = run_cli(refine + " --spacing 1e9");
+    expect_error(far, 2, "params: spacing.spacing = 1000000000 m is ");
+    expect_error(far, 2, "a given spacing must be within 100x of the estimate (--force accepts");
+    expect_error(run_cli(refine + " --gamma 1e-7"), 2,
+                 "params: upsampling.gamma = 1e-07 is outside [0.05 s, 20 s] = [");
+    expect_error(run_cli(refine + " --gamma-enhance 0.01"), 2, "enhance.gamma_enhance = 0.01");
+    expect_error(run_cli(refine + " --gamma 30"), 2, "upsampling.gamma = 30");
+    EXPECT_FALSE(file_exists(dir.file("o.ply")));
+    const auto forced =
+        run_cli(refine + " --spacing 150 --force --steps smooth --backend serial --quiet");
+    EXPECT_EQ(forced.exit_code, 0) << forced.err;
+    const auto near = run_cli(refine + " --spacing 1.5 --backend serial --quiet");
+    EXPECT_EQ(near.exit_code, 0) << near.err;
+}
+
 TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
     TempDir dir("cli_tiny");
     std::ofstream(dir.file("one.xyz")) << "500000.0 4000000.0 12.0\n";
@@ -257,6 +279,24 @@ TEST(CliInputs, AbsurdExtentsAreRefusedNamingTheInput) {
     const auto r = run_cli("refine " + dir.file("huge.xyz") + " " + dir.file("out.xyz"));
     expect_failure(r, "huge.xyz: the points span 1e+300 m along x");
     EXPECT_FALSE(testing::file_exists(dir.file("out.xyz")));
+}
+
+// A 0-point cloud is a valid file in every format: written by convert, read by info and by
+// the readers as 0 points; refine refuses it (nothing to refine) and writes nothing.
+TEST(CliInputs, ZeroPointFilesAreValidButNotRefined) {
+    TempDir dir("cli_zero_points");
+    std::ofstream(dir.file("empty.xyz")) << "# no points\n";
+    for (const std::string name : {"zero.las", "zero.ply", "zero.xyz"}) {
+        const auto converted = run_cli("convert " + dir.file("empty.xyz") + " " + dir.file(name));
+        ASSERT_EQ(converted.exit_code, 0) << name << ": " << converted.err;
+        EXPECT_EQ(read_point_cloud(dir.file(name)).size(), 0u) << name;
+        const auto info = run_cli("info " + dir.file(name));
+        EXPECT_EQ(info.exit_code, 0) << name << ": " << info.err;
+        EXPECT_NE(info.out.find("points             0\n"), std::string::npos) << info.out;
+        const auto refined = run_cli("refine " + dir.file(name) + " " + dir.file("out_" + name));
+        expect_failure(refined, name + ": the cloud has no points; there is nothing to refine");
+        EXPECT_FALSE(testing::file_exists(dir.file("out_" + name))) << name;
+    }
 }
 
 TEST(CliInputs, DevicesAndPipesAreNotRead) {

@@ -502,9 +502,6 @@ TEST(Ply, RejectsMalformedFilesNamingTheProblem) {
          "vertex property 'x' has type int; x, y and z must be float or double"},
         {ascii_header(xyz_float + "property list uchar float extra\n"),
          "vertex property 'extra' is a list"},
-        {ascii_header("element vertex 0\nproperty float x\nproperty float y\n"
-                      "property float z\n"),
-         "contains no points"},
         {binary_header(xyz_float) + std::string(20, '\0'),
          "is truncated: the header declares 2 vertices of 12 bytes (24 bytes) but only 20 bytes "
          "of vertex data are there"},

@@ -156,12 +156,15 @@ TEST(Xyz, RejectsMalformedLinesNamingTheLine) {
     }
 }
 
-TEST(Xyz, FileWithoutPointsIsAnError) {
+// What the writer gives for a 0-point cloud (an empty file) reads back as 0 points.
+TEST(Xyz, FileWithoutPointsReadsAsZeroPoints) {
     TempDir dir("xyz_empty");
     for (const char* content : {"", "\n\n", "# only a comment\n// and another\n"}) {
         const std::string path = dir.file("none.xyz");
         write_file(path, content);
-        EXPECT_EQ(read_error(path), "xyz: '" + path + "' contains no points") << content;
+        const PointCloud cloud = read_xyz(path);
+        EXPECT_EQ(cloud.size(), 0u) << content;
+        EXPECT_EQ(cloud.original_count, 0u) << content;
     }
 }
 

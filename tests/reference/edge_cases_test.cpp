@@ -109,10 +109,59 @@ TEST_P(EdgeCasesTest, ManyExactDuplicates) {
 
     PointCloud stacked;
     stacked.positions.assign(50, Eigen::Vector3d(4.0, 5.0, 6.0));
+    stacked.original_count = stacked.size();
     const SmoothingReport same = smooth(stacked, backend());
     expect_finite(stacked, tolerance(1e-9));
     EXPECT_EQ(same.spacing, 0.0);
     EXPECT_EQ(same.duplicates, 49u);
+}
+
+// Copies are refined as one point (D2a): every point of a roof doubled gives, for the first
+// copies, bit for bit the result of the roof alone, inserted points included, and every copy
+// ends where its original does. 20,000 points at two positions (rows of 10,000 neighbours and
+// gigabytes of lists before) finish at once.
+TEST_P(EdgeCasesTest, CopiesAreRefinedOnceAndFollowTheirOriginal) {
+    PointCloud single = testing::grid_cloud(24, 24, 0.5);
+    testing::add_noise(single, 0.03, 7);
+    PointCloud doubled = single;
+    for (std::size_t i = 0; i < single.size(); i += 2) {
+        doubled.positions.push_back(single.positions[i]);
+    }
+    doubled.original_count = doubled.size();
+    const std::size_t n = single.size();
+    const RefineReport alone = refine_point_cloud(single, RefineParams{}, backend());
+    const RefineReport twice = refine_point_cloud(doubled, RefineParams{}, backend());
+    EXPECT_EQ(twice.smoothing.duplicates, (n + 1) / 2);
+    EXPECT_EQ(twice.input_points, n + (n + 1) / 2);
+    ASSERT_EQ(doubled.size(), single.size() + (n + 1) / 2);
+    ASSERT_EQ(twice.output_points, doubled.size());
+    EXPECT_EQ(doubled.original_count, n + (n + 1) / 2);
+    for (std::size_t i = 0; i < n; ++i) {
+        EXPECT_EQ(doubled.positions[i], single.positions[i]) << i;
+        EXPECT_EQ(doubled.labels[i], single.labels[i]) << i;
+    }
+    for (std::size_t k = 0; k < (n + 1) / 2; ++k) {
+        EXPECT_EQ(doubled.positions[n + k], doubled.positions[2 * k]) << k;
+        EXPECT_EQ(doubled.normals[n + k], doubled.normals[2 * k]) << k;
+        EXPECT_EQ(doubled.labels[n + k], doubled.labels[2 * k]) << k;
+    }
+    for (std::size_t k = n; k < single.size(); ++k) {  // the inserted points, in order
+        EXPECT_EQ(doubled.positions[k + (n + 1) / 2], single.positions[k]) << k;
+    }
+
+    PointCloud two_positions;
+    for (int i = 0; i < 20000; ++i) {
+        two_positions.positions.emplace_back(i % 2 == 0 ? 0.0 : 1.0, 0.0, 3.0);
+    }
+    two_positions.original_count = two_positions.size();
+    const RefineReport stacked = refine_point_cloud(two_positions, RefineParams{}, backend(),
+                                                    RefineSteps::smoothing_only());
+    EXPECT_EQ(stacked.smoothing.duplicates, 19998u);
+    ASSERT_EQ(two_positions.size(), 20000u);
+    expect_finite(two_positions, tolerance(1e-9));
+    for (std::size_t i = 2; i < two_positions.size(); ++i) {
+        EXPECT_EQ(two_positions.positions[i], two_positions.positions[i % 2]) << i;
+    }
 }
 
 TEST_P(EdgeCasesTest, BadInputIsRejectedWithAClearMessage) {

@@ -76,6 +76,69 @@ TEST(SpacingTest, DegenerateCloudsHaveDefinedSpacing) {
     EXPECT_GT(s, 0.0);
 }
 
+// A vertical wall sampled every `step` metres in x (or along a diagonal) and z.
+PointCloud wall(int columns, int rows, double step, bool diagonal) {
+    PointCloud cloud;
+    for (int c = 0; c < columns; ++c) {
+        for (int r = 0; r < rows; ++r) {
+            const double along = step * c;
+            cloud.positions.emplace_back(diagonal ? along / std::sqrt(2.0) : along,
+                                         diagonal ? along / std::sqrt(2.0) : 0.0, step * r);
+        }
+    }
+    cloud.original_count = cloud.size();
+    return cloud;
+}
+
+// Shapes the x-y area cannot measure (walls seen from above, a handful of points) and far
+// outliers: the neighbour-distance check of D2 keeps the estimate within 1.5x of the true
+// spacing, where the area alone gave 0.006 m, 1e-21 m or 5e8 m.
+TEST(SpacingTest, DegenerateFootprintsAndOutliersGiveTheTrueSpacing) {
+    const auto within = [](const SpacingEstimate& e, double truth) {
+        EXPECT_GT(e.spacing, truth / 1.5);
+        EXPECT_LT(e.spacing, truth * 1.5);
+    };
+    SCOPED_TRACE("axis-aligned wall");
+    const SpacingEstimate straight = estimate_spacing(wall(58, 25, 0.25, false), SpacingParams{});
+    within(straight, 0.25);
+    EXPECT_TRUE(straight.from_neighbours);
+    SCOPED_TRACE("diagonal wall");
+    within(estimate_spacing(wall(58, 25, 0.25, true), SpacingParams{}), 0.25);
+    SCOPED_TRACE("1 m triangle");
+    PointCloud triangle;
+    triangle.positions = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.5, std::sqrt(0.75), 0.0}};
+    within(estimate_spacing(triangle, SpacingParams{}), 1.0);
+
+    SCOPED_TRACE("wall with an outlier 20 km away");
+    PointCloud far_wall = wall(58, 25, 0.25, false);
+    const double alone = estimate_spacing(far_wall, SpacingParams{}).spacing;
+    far_wall.positions.emplace_back(20000.0, 15.0, 3.0);
+    const SpacingEstimate with_outlier = estimate_spacing(far_wall, SpacingParams{});
+    within(with_outlier, 0.25);
+    EXPECT_NEAR(with_outlier.spacing, alone, 0.01 * alone);
+
+    SCOPED_TRACE("roof with an outlier 20 km away");
+    PointCloud roof = testing::grid_cloud(80, 80, 0.5);
+    const SpacingEstimate clean = estimate_spacing(roof, SpacingParams{});
+    EXPECT_FALSE(clean.from_neighbours);
+    roof.positions.emplace_back(20000.0, 20000.0, 500.0);
+    const SpacingEstimate outlier = estimate_spacing(roof, SpacingParams{});
+    EXPECT_NEAR(outlier.spacing, clean.spacing, 0.01 * clean.spacing);
+}
+
+// On ordinary roofs the check agrees with the area estimate and leaves it alone.
+TEST(SpacingTest, TheNeighbourCheckAgreesOnEverySampling) {
+    for (const Sampling sampling :
+         {Sampling::kGrid, Sampling::kJitter, Sampling::kRandom, Sampling::kScanlines}) {
+        SceneOptions options;
+        options.sampling = sampling;
+        const SpacingEstimate e = estimate_spacing(make_scene("gable", options).cloud, {});
+        EXPECT_FALSE(e.from_neighbours);
+        EXPECT_GT(e.neighbour_spacing, e.spacing / 1.3);
+        EXPECT_LT(e.neighbour_spacing, e.spacing * 1.3);
+    }
+}
+
 TEST(SpacingTest, DoesNotDependOnPointOrder) {
     SceneOptions options;
     options.sampling = Sampling::kRandom;
