@@ -6,6 +6,7 @@ option(LIDAR_REFINE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIDAR_REFINE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LIDAR_REFINE_BUILD_TOOLS "Build the programs that regenerate docs/results.md" ON)
 option(LIDAR_REFINE_WERROR "Treat compiler warnings as errors" OFF)
+option(LIDAR_REFINE_BUILD_FUZZERS "Build the libFuzzer targets (clang; tools/fuzz.sh)" OFF)
 set(LIDAR_REFINE_SANITIZER "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 set(LIDAR_REFINE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real"
     CACHE PATH "Folder of the real LAS samples the tests read")
@@ -33,9 +34,15 @@ endif()
 
 # The library, the synthetic scenes and the command line (host/CMakeLists.txt lists the sources
 # folder by folder).
+if(LIDAR_REFINE_BUILD_FUZZERS)
+    # Every object instrumented for coverage-guided fuzzing; the targets link libFuzzer.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(host)
 
-if(LIDAR_REFINE_BUILD_TESTS)
+if(LIDAR_REFINE_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
+elseif(LIDAR_REFINE_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()

@@ -70,6 +70,9 @@ if(LIDAR_REFINE_WITH_OPENCL)
     lidar_refine_test(opencl/opencl_determinism_test)
 endif()
 
+# The fuzz targets' kept inputs (tests/fuzz/regressions/), outside libFuzzer.
+add_subdirectory(fuzz)
+
 # An independent reader (laspy) checks LAS files the CLI writes.
 add_test(NAME laspy_reads_our_las
          COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/tools/check_las_with_laspy.py"

@@ -36,8 +36,8 @@ std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options);
 
 /// Refines the points of `input` that `checked` selects and returns the whole cloud with them
 /// merged back (inserted points after the originals). An empty `input` is an InputError naming
-/// run.input_path (a 0-point file is valid, but there is nothing to refine). Fills run.input_points,
-/// run.selected_points, run.output_points and run.refine.
+/// run.input_path (a 0-point file is valid, but there is nothing to refine). Fills
+/// run.input_points, run.selected_points, run.output_points and run.refine.
 PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
                                   const CheckedRefineOptions& checked, const ProgressSink& progress,
                                   RefineRun& run);

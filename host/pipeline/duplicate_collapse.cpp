@@ -68,7 +68,8 @@ DuplicateCollapse::DuplicateCollapse(PointCloud& cloud) {
     cloud = std::move(representatives);
 }
 
-void DuplicateCollapse::expand(PointCloud& refined, std::vector<Eigen::Vector3d>& directions) const {
+void DuplicateCollapse::expand(PointCloud& refined,
+                               std::vector<Eigen::Vector3d>& directions) const {
     if (duplicates_ == 0) return;
     const std::size_t n = full_.size();
     PointCloud out = empty_like(refined);

@@ -28,8 +28,8 @@ class DuplicateCollapse {
     void expand(PointCloud& refined, std::vector<Eigen::Vector3d>& directions) const;
 
   private:
-    PointCloud full_;                        // the input, moved out; empty without duplicates
-    std::vector<std::uint32_t> slot_of_;     // per input point: its representative's index
+    PointCloud full_;                     // the input, moved out; empty without duplicates
+    std::vector<std::uint32_t> slot_of_;  // per input point: its representative's index
     std::size_t duplicates_ = 0;
 };
 

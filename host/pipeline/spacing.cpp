@@ -11,6 +11,7 @@
 #include "lidar_refine/log.hpp"
 #include "lidar_refine/stages.hpp"
 #include "neighbours/neighbours.hpp"
+#include "pipeline/spacing_check.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -42,11 +43,18 @@ constexpr double kOutlineCellWeight = 0.75;
 constexpr double kSpacingTolerance = 1e-4;
 constexpr int kMaxSpacingIterations = 50;
 
-// Area of the occupied cells of width `cell` whose grid starts at `low`. Cells are packed into
-// one 64-bit key (column-major: x in the high half) so that a plain integer sort dedups them and
+// The occupied cells of a grid: their weighted area, and the fraction of them with all four
+// neighbours occupied (near 1 on a roof or a tile, near 0 on a wall or a line seen from above).
+struct Occupancy {
+    double area = 0.0;
+    double inner_fraction = 0.0;
+};
+
+// The occupied cells of width `cell` whose grid starts at `low`. Cells are packed into one
+// 64-bit key (column-major: x in the high half) so that a plain integer sort dedups them and
 // the y-neighbours of a cell sit next to it in the sorted order.
-double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& low,
-                     double cell) {
+Occupancy occupancy(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& low,
+                    double cell) {
     std::vector<std::uint64_t> keys(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         const auto cx = static_cast<std::uint64_t>(std::floor((points[i].x() - low.x()) / cell));
@@ -60,6 +68,7 @@ double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Ve
     };
     constexpr std::uint64_t kColumn = std::uint64_t{1} << 32;
     double weighted = 0.0;
+    std::size_t inner_cells = 0;
     for (std::size_t k = 0; k < keys.size(); ++k) {
         const std::uint64_t key = keys[k];
         // In column or row 0, key - 1 or key - kColumn wraps to a key no cell has, so the cell
@@ -68,8 +77,10 @@ double occupied_area(const std::vector<Eigen::Vector3d>& points, const Eigen::Ve
         const bool above = k + 1 < keys.size() && keys[k + 1] == key + 1;
         const bool inner = below && above && occupied(key - kColumn) && occupied(key + kColumn);
         weighted += inner ? 1.0 : kOutlineCellWeight;
+        if (inner) ++inner_cells;
     }
-    return weighted * cell * cell;
+    return {weighted * cell * cell,
+            static_cast<double>(inner_cells) / static_cast<double>(keys.size())};
 }
 
 // The neighbour-distance check of D2: a surface sampled at density 1 / s^2 has its k-th nearest
@@ -82,21 +93,10 @@ constexpr std::size_t kCheckSamples = 1024;
 // area agree within 1.3x on every scene and real sample (docs/decisions.md, D2 check), while
 // degenerate footprints are off by 30x to 1e20x.
 constexpr double kDisagreement = 3.0;
-
-double neighbour_spacing(const std::vector<Eigen::Vector3d>& distinct) {
-    const PointIndex index(distinct, SearchSpace::k3d);
-    const std::size_t k = std::min(kCheckNeighbour, distinct.size() - 1);
-    const std::size_t stride = std::max<std::size_t>(1, distinct.size() / kCheckSamples);
-    std::vector<double> distances;
-    std::vector<Neighbour> found;
-    for (std::size_t i = 0; i < distinct.size(); i += stride) {
-        index.knn_search(distinct[i], k + 1, found);  // the point itself comes first
-        distances.push_back(std::sqrt(found.back().distance_sq));
-    }
-    const auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
-    std::nth_element(distances.begin(), middle, distances.end());
-    return *middle * std::sqrt(kPi / static_cast<double>(k));
-}
+// The share of inner cells above which the area estimate is trusted without the check: 0.6 and
+// more on every roof, sampling and tile of the synthetic scenes and on the real samples, below
+// 0.1 on walls and lines.
+constexpr double kCoveredFraction = 0.5;
 
 // Replaces an area estimate the neighbour distances contradict (see kDisagreement).
 void check_against_neighbours(const std::vector<Eigen::Vector3d>& distinct,
@@ -105,11 +105,10 @@ void check_against_neighbours(const std::vector<Eigen::Vector3d>& distinct,
     const double ratio = estimate.spacing / estimate.neighbour_spacing;
     if (ratio <= kDisagreement && ratio >= 1.0 / kDisagreement) return;
     log_warning("spacing: the x-y area gives " + format_value(estimate.spacing) +
-                " m but the neighbour distances give " +
-                format_value(estimate.neighbour_spacing) +
+                " m but the neighbour distances give " + format_value(estimate.neighbour_spacing) +
                 " m (a wall or a line seen from above, very few points, or far outliers?); "
-                "using " + format_value(estimate.neighbour_spacing) +
-                " m (--spacing sets it)");
+                "using " +
+                format_value(estimate.neighbour_spacing) + " m (--spacing sets it)");
     estimate.spacing = estimate.neighbour_spacing;
     estimate.from_neighbours = true;
 }
@@ -124,14 +123,28 @@ void require_near_estimate(const SpacingParams& given, const PointCloud& cloud) 
     if (!(s > 0.0)) return;  // nothing to compare with (fewer than 2 distinct points)
     const double ratio = given.spacing / s;
     if (ratio <= kFarthest && ratio >= 1.0 / kFarthest) return;
-    throw InvalidParameter("params: spacing.spacing = " + format_value(given.spacing) +
-                           " m is " + format_value(ratio) + " times the estimated spacing " +
-                           format_value(s) + " m; a given spacing must be within " +
-                           format_value(kFarthest) +
+    throw InvalidParameter("params: spacing.spacing = " + format_value(given.spacing) + " m is " +
+                           format_value(ratio) + " times the estimated spacing " + format_value(s) +
+                           " m; a given spacing must be within " + format_value(kFarthest) +
                            "x of the estimate (--force accepts it anyway)");
 }
 
 }  // namespace
+
+double neighbour_spacing(const std::vector<Eigen::Vector3d>& points) {
+    const PointIndex index(points, SearchSpace::k3d);
+    const std::size_t k = std::min(kCheckNeighbour, points.size() - 1);
+    const std::size_t stride = std::max<std::size_t>(1, points.size() / kCheckSamples);
+    std::vector<double> distances;
+    std::vector<Neighbour> found;
+    for (std::size_t i = 0; i < points.size(); i += stride) {
+        index.knn_search(points[i], k + 1, found);  // the point itself comes first
+        distances.push_back(std::sqrt(found.back().distance_sq));
+    }
+    const auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
+    std::nth_element(distances.begin(), middle, distances.end());
+    return *middle * std::sqrt(kPi / static_cast<double>(k));
+}
 
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params) {
     params.validate();
@@ -168,12 +181,16 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     // jump with the alignment of the grid to the roof's edges.
     double s = std::sqrt(box_area / count);
     double area = box_area;
+    double inner_fraction = 0.0;
     for (int iteration = 0; iteration < kMaxSpacingIterations; ++iteration) {
         const double cell = params.cell_factor * s;
         area = 0.0;
+        inner_fraction = 0.0;
         for (int shift = 0; shift < 4; ++shift) {
             const Eigen::Vector2d offset(shift % 2 == 0 ? 0.0 : 0.5, shift < 2 ? 0.0 : 0.5);
-            area += 0.25 * occupied_area(points, low.head<2>() - offset * cell, cell);
+            const Occupancy o = occupancy(points, low.head<2>() - offset * cell, cell);
+            area += 0.25 * o.area;
+            inner_fraction += 0.25 * o.inner_fraction;
         }
         const double next = std::sqrt(area / count);
         // The occupied area is a step function of the cell width, so the iteration may cycle
@@ -185,7 +202,11 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     }
     estimate.spacing = s;
     estimate.area = area;
-    check_against_neighbours(points, estimate);
+    // Cells mostly surrounded by occupied cells: the points cover an area, which is what the
+    // estimate measures; otherwise (a wall or a line from above, a few points, the iteration
+    // held up by far outliers) it is checked against the neighbour distances.
+    estimate.inner_fraction = inner_fraction;
+    if (inner_fraction < kCoveredFraction) check_against_neighbours(points, estimate);
     return estimate;
 }
 

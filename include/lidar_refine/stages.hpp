@@ -49,8 +49,12 @@ struct SpacingEstimate {
     double area = 0.0;           ///< occupied x-y area, square metres
     std::size_t duplicates = 0;  ///< points whose position equals an earlier point's exactly
     std::size_t distinct = 0;    ///< point count minus duplicates
+    /// Share of the occupied grid cells whose four neighbours are occupied too: near 1 when the
+    /// points cover an area, near 0 on a wall or a line seen from above. 0 when not computed.
+    double inner_fraction = 0.0;
     /// The spacing the neighbour distances show (median over a sample of distinct points of the
-    /// distance to the 8th nearest, times sqrt(pi / 8)), metres; 0 when not computed.
+    /// distance to the 8th nearest, times sqrt(pi / 8)), metres; computed only when
+    /// inner_fraction < 0.5 (the area estimate is then checked against it), else 0.
     double neighbour_spacing = 0.0;
     /// Whether `spacing` is neighbour_spacing because the area estimate disagreed with it by
     /// more than 3x (a wall or a line in x-y, a handful of points, far outliers); warned.
@@ -61,9 +65,11 @@ struct SpacingEstimate {
 /// params.cell_factor * s (a fixed point found by iteration from the bounding box) and N the
 /// number of distinct positions. Duplicates add no sampling, so they are counted and left out of
 /// N. Clouds with fewer than 2 distinct positions give spacing 0. When params.spacing > 0 it is
-/// returned as the spacing (duplicates are still counted). The estimate is checked against the
-/// neighbour distances and replaced by them, with a warning, where the two disagree by more than
-/// 3x (D2). Does not depend on point order.
+/// returned as the spacing (duplicates are still counted), unless it is more than 100x away from
+/// the estimate and params.force is false (InvalidParameter). Where the points cover little
+/// area (inner_fraction < 0.5), the estimate is checked against the neighbour distances and
+/// replaced by them, with a warning, when the two disagree by more than 3x (D2). Does not
+/// depend on point order.
 SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& params);
 
 /// algorithm.md D3: fills cloud.normals by PCA over the k nearest points (N_r(p) when larger); each

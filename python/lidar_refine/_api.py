@@ -114,8 +114,11 @@ def refine(
 
 
 def estimate_spacing(xyz: Any, **params: float) -> Dict[str, float]:
-    """The point spacing s (metres) of algorithm.md D2: sqrt(occupied x-y area / distinct points).
-    Returns a dict: spacing (m), area (m^2), duplicates and distinct (point counts)."""
+    """The point spacing s (metres) of algorithm.md D2: sqrt(occupied x-y area / distinct points),
+    checked against the neighbour distances where the points cover little area. Returns a dict:
+    spacing (m), area (m^2), duplicates and distinct (point counts), inner_fraction (share of
+    occupied cells with four occupied neighbours), neighbour_spacing (m, 0 when not checked),
+    from_neighbours (whether the check replaced the area estimate)."""
     return _call(_core.spacing_of, points_array(xyz), parameter_flags(params))
 
 

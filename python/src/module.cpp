@@ -177,6 +177,9 @@ py::dict spacing_of(const DoubleArray& xyz, const std::vector<std::string>& flag
     out["area"] = spacing.area;
     out["duplicates"] = spacing.duplicates;
     out["distinct"] = spacing.distinct;
+    out["inner_fraction"] = spacing.inner_fraction;
+    out["neighbour_spacing"] = spacing.neighbour_spacing;
+    out["from_neighbours"] = spacing.from_neighbours;
     return out;
 }
 

@@ -154,8 +154,8 @@ TEST_P(EdgeCasesTest, CopiesAreRefinedOnceAndFollowTheirOriginal) {
         two_positions.positions.emplace_back(i % 2 == 0 ? 0.0 : 1.0, 0.0, 3.0);
     }
     two_positions.original_count = two_positions.size();
-    const RefineReport stacked = refine_point_cloud(two_positions, RefineParams{}, backend(),
-                                                    RefineSteps::smoothing_only());
+    const RefineReport stacked =
+        refine_point_cloud(two_positions, RefineParams{}, backend(), RefineSteps::smoothing_only());
     EXPECT_EQ(stacked.smoothing.duplicates, 19998u);
     ASSERT_EQ(two_positions.size(), 20000u);
     expect_finite(two_positions, tolerance(1e-9));

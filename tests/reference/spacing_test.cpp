@@ -7,6 +7,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
+#include "pipeline/spacing_check.hpp"
 #include "support/reference_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -126,16 +127,25 @@ TEST(SpacingTest, DegenerateFootprintsAndOutliersGiveTheTrueSpacing) {
     EXPECT_NEAR(outlier.spacing, clean.spacing, 0.01 * clean.spacing);
 }
 
-// On ordinary roofs the check agrees with the area estimate and leaves it alone.
+// On roofs the points cover an area (no check needed), and the check would agree with the area
+// estimate anyway: within 1.3x, far inside the 3x that discards the area estimate.
 TEST(SpacingTest, TheNeighbourCheckAgreesOnEverySampling) {
-    for (const Sampling sampling :
-         {Sampling::kGrid, Sampling::kJitter, Sampling::kRandom, Sampling::kScanlines}) {
-        SceneOptions options;
-        options.sampling = sampling;
-        const SpacingEstimate e = estimate_spacing(make_scene("gable", options).cloud, {});
-        EXPECT_FALSE(e.from_neighbours);
-        EXPECT_GT(e.neighbour_spacing, e.spacing / 1.3);
-        EXPECT_LT(e.neighbour_spacing, e.spacing * 1.3);
+    for (const char* scene : {"gable", "hip", "square-hole", "tile"}) {
+        for (const Sampling sampling :
+             {Sampling::kGrid, Sampling::kJitter, Sampling::kRandom, Sampling::kScanlines}) {
+            SceneOptions options;
+            options.sampling = sampling;
+            options.target_points = 20000;
+            SCOPED_TRACE(std::string(scene) + ", sampling " +
+                         std::to_string(static_cast<int>(sampling)));
+            const PointCloud cloud = make_scene(scene, options).cloud;
+            const SpacingEstimate e = estimate_spacing(cloud, {});
+            EXPECT_FALSE(e.from_neighbours);
+            EXPECT_GE(e.inner_fraction, 0.5);
+            const double check = neighbour_spacing(cloud.positions);
+            EXPECT_GT(check, e.spacing / 1.3);
+            EXPECT_LT(check, e.spacing * 1.3);
+        }
     }
 }
 
