@@ -10,7 +10,8 @@ set(neighbours_sources
     neighbours/shared_lists.cpp
     neighbours/stage_lists.cpp)
 set(pipeline_sources
-    pipeline/duplicate_collapse.cpp pipeline/refine.cpp pipeline/roof_blocks.cpp
+    pipeline/duplicate_collapse.cpp pipeline/memory_estimate.cpp pipeline/refine.cpp
+    pipeline/roof_blocks.cpp
     pipeline/smoothing_stages.cpp
     pipeline/smoothing_step.cpp pipeline/spacing.cpp pipeline/upsampling_stages.cpp)
 set(reference_sources

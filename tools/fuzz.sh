@@ -5,6 +5,7 @@
 # and from the kept inputs of tests/fuzz/regressions/. Fails when a target finds a crash, a leak,
 # a hang (-timeout) or a blow-up (-rss_limit_mb); the input is left in
 # build-fuzz/findings/TARGET/: fix the bug, then keep the input in tests/fuzz/regressions/TARGET/.
+# FUZZ_SEED (default 1) seeds libFuzzer, so a run can be repeated.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -23,7 +24,7 @@ for target in las ply xyz refine; do
     echo "fuzz: $target for ${seconds} s"
     if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
         "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=20 \
-        -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+        -rss_limit_mb=2048 -max_len=65536 -seed="${FUZZ_SEED:-1}" -print_final_stats=1 \
         -artifact_prefix="build-fuzz/findings/$target/" "$corpus" \
         "build-fuzz/seeds/$target" "tests/fuzz/regressions/$target" >"build-fuzz/$target.log" 2>&1; then
         echo "fuzz: $target found a problem (build-fuzz/$target.log):"

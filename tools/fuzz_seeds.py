@@ -19,8 +19,7 @@ for target in ("las", "ply", "xyz", "refine"):
 
 for source in sorted(data.glob("*.las")):
     las = laspy.read(source)
-    head = laspy.LasData(las.header)
-    head.points = las.points[:40].copy()
+    head = laspy.LasData(header=las.header, points=las.points[:40].copy())
     head.write(out / "las" / source.name)
     xyz = np.column_stack([head.x, head.y, head.z])
     header = "ply\nformat {}\nelement vertex {}\nproperty double x\nproperty double y\n" \

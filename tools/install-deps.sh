@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-    cmake g++ make clang-format
+    cmake g++ make clang clang-format
     libeigen3-dev libnanoflann-dev
     ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
     libgtest-dev libgmock-dev libbenchmark-dev

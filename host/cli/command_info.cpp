@@ -5,6 +5,7 @@
 #include "cli/arguments.hpp"
 #include "cli/class_selection.hpp"
 #include "cli/commands.hpp"
+#include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
 #include "lidar_refine/refine.hpp"
@@ -46,6 +47,17 @@ void print_spacing(const char* label, const PointCloud& cloud) {
                 estimate.duplicates);
 }
 
+// Why refine would refuse these points (non-finite or absurd coordinates), or "".
+std::string refusal(const PointCloud& cloud, const std::string& path) {
+    try {
+        validate_point_cloud(cloud, path);
+        require_plausible_extent(cloud, path);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return {};
+}
+
 }  // namespace
 
 int run_info(const std::vector<std::string>& args) {
@@ -77,10 +89,17 @@ int run_info(const std::vector<std::string>& args) {
         std::printf("bounds y           %.3f .. %.3f (%.3f m)\n", lo.y(), hi.y(), hi.y() - lo.y());
         std::printf("bounds z           %.3f .. %.3f (%.3f m)\n", lo.z(), hi.z(), hi.z() - lo.z());
     }
-    print_spacing("spacing (all)", cloud);
+    // The file is described as it is; points refine would refuse get no spacing, but the reason.
+    const std::string problem = refusal(cloud, positional[0]);
+    if (problem.empty()) {
+        print_spacing("spacing (all)", cloud);
+    } else {
+        std::printf("spacing (all)      undefined\nproblem            %s\n", problem.c_str());
+    }
     const auto counts = count_classes(cloud);
     if (!cloud.classification.empty()) {
-        if (counts[kBuildingClass] > 0 && counts[kBuildingClass] < cloud.size()) {
+        if (problem.empty() && counts[kBuildingClass] > 0 &&
+            counts[kBuildingClass] < cloud.size()) {
             print_spacing("spacing (class 6)",
                           select_points(cloud, select_points_by_class(cloud, {}, false)));
         }

@@ -156,6 +156,9 @@ void RefineParams::validate() const {
     interior_follow.validate();
     upsampling.validate();
     enhance.validate();
+    if (!std::isfinite(max_memory_gb) || max_memory_gb < 0.0) {
+        reject("max_memory_gb", max_memory_gb, "0 (80% of the physical memory) or > 0 GB");
+    }
 }
 
 RefineParams RefineParams::resolve(double s) const {

@@ -11,6 +11,7 @@
 #include "lidar_refine/log.hpp"
 #include "neighbours/shared_lists.hpp"
 #include "pipeline/compute_backend.hpp"
+#include "pipeline/memory_estimate.hpp"
 #include "pipeline/stage_functions.hpp"
 #include "pipeline/stage_timer.hpp"
 
@@ -180,6 +181,7 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
         return report;
     }
     const RefineParams p = params.resolve(spacing.spacing);
+    require_memory_within_limit(cloud.size(), p);
 
     std::optional<MortonScope> morton;
     stages.run("morton_sort", 1, [&] {

@@ -39,6 +39,9 @@ std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Eigen::Vector3
 // overstates small roofs by up to 13%, 0.5 understates them by up to 20%.
 constexpr double kOutlineCellWeight = 0.75;
 
+// The most grid cells along an axis the occupancy keys hold (x and y share a 64-bit key).
+constexpr double kMaxCellsPerAxis = 2147483648.0;  // 2^31
+
 // Relative change of s that ends the fixed-point iteration, and the most iterations run.
 constexpr double kSpacingTolerance = 1e-4;
 constexpr int kMaxSpacingIterations = 50;
@@ -184,6 +187,13 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
     double inner_fraction = 0.0;
     for (int iteration = 0; iteration < kMaxSpacingIterations; ++iteration) {
         const double cell = params.cell_factor * s;
+        // Cell numbers are packed into 32 bits per axis. A footprint that needs more cells
+        // (points 1e-40 m apart in y but 1 m in x: found by fuzzing, the cast was undefined)
+        // covers no area worth measuring: the neighbour check below decides.
+        if (!(std::max(extent.x(), extent.y()) / cell < kMaxCellsPerAxis)) {
+            inner_fraction = 0.0;
+            break;
+        }
         area = 0.0;
         inner_fraction = 0.0;
         for (int shift = 0; shift < 4; ++shift) {

@@ -238,6 +238,11 @@ struct RefineParams {
     InteriorFollowParams interior_follow;
     UpsamplingParams upsampling;
     FeatureEnhanceParams enhance;
+    /// Memory the smoothing step may plan for, GB (1e9 bytes). Default 0 = 80% of the
+    /// machine's physical memory. Valid: 0 or > 0. Before the neighbour lists are built their
+    /// size is estimated from the spacing and the radii; a larger estimate is an InputError
+    /// that says how much and what to change, instead of an allocation failure.
+    double max_memory_gb = 0.0;
 
     /// Validates every stage; throws InvalidParameter naming the first bad field and value.
     void validate() const;

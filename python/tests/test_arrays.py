@@ -84,6 +84,8 @@ def test_parameters_are_the_command_lines_with_its_messages(gable, cli, tmp_path
         lr.refine(xyz, spacing=1e9)
     with pytest.raises(lr.ParameterError, match="force: expected True or False"):
         lr.refine(xyz, spacing=1e9, force=1)
+    with pytest.raises(lr.InputError, match="would need about .* raise --max-memory"):
+        lr.refine(xyz, max_memory=1e-6)
     forced = lr.refine(xyz, steps="smooth", backend="serial", spacing=150.0, force=True)
     assert forced.report["spacing_m"] == 150.0
     # Parameters take effect: fewer passes move the points less far from the input.

@@ -7,6 +7,7 @@
 
 #include "lidar_refine/io.hpp"
 #include "support/cli_runner.hpp"
+#include "support/las_fixtures.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -197,6 +198,22 @@ TEST(CliRefine, LengthsFarFromTheSpacingAreRefused) {
     EXPECT_EQ(near.exit_code, 0) << near.err;
 }
 
+// A run whose neighbour lists would not fit stops before building them, saying how much it
+// needs and what to change; --max-memory sets the limit.
+TEST(CliRefine, RunsThatWouldNotFitStopBeforeTheLists) {
+    TempDir dir("cli_refine_memory");
+    ASSERT_EQ(run_cli("synth plane " + dir.file("p.ply") + " --quiet").exit_code, 0);
+    const std::string refine = "refine " + dir.file("p.ply") + " " + dir.file("o.ply");
+    const auto r = run_cli(refine + " --spacing 0.5 --max-memory 0.0001 --beta 10");
+    expect_error(r, 1, "refine: the smoothing step would need about ");
+    expect_error(r, 1,
+                 "neighbours per point within 10 m = 20 s); the limit is 0.0001 GB: lower "
+                 "--beta, refine the cloud in parts, or raise --max-memory");
+    EXPECT_FALSE(file_exists(dir.file("o.ply")));
+    expect_error(run_cli(refine + " --max-memory -1"), 2, "max_memory_gb = -1");
+    EXPECT_EQ(run_cli(refine + " --max-memory 1 --steps smooth --quiet").exit_code, 0);
+}
+
 TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
     TempDir dir("cli_tiny");
     std::ofstream(dir.file("one.xyz")) << "500000.0 4000000.0 12.0\n";
@@ -297,6 +314,31 @@ TEST(CliInputs, ZeroPointFilesAreValidButNotRefined) {
         expect_failure(refined, name + ": the cloud has no points; there is nothing to refine");
         EXPECT_FALSE(testing::file_exists(dir.file("out_" + name))) << name;
     }
+}
+
+// LAS scales that put the points absurdly far apart are blamed on the input, not the output:
+// 1e300 overflows the coordinate range (the reader refuses it), 1e10 gives finite coordinates
+// 1e19 m apart (refine refuses them). info describes the second file and says what refine
+// would refuse, exit 0.
+TEST(CliInputs, HugeLasScalesAreBlamedOnTheInput) {
+    TempDir dir("cli_huge_scale");
+    for (const double scale : {1e300, 1e10}) {
+        test::LasFileBuilder builder(2, 1);
+        builder.set_scale(Eigen::Vector3d::Constant(scale));
+        builder.add_random_records(20, 5);
+        test::write_bytes(dir.file("huge.las"), builder.bytes());
+        const auto refined = run_cli("refine " + dir.file("huge.las") + " " + dir.file("out.las"));
+        expect_failure(refined, dir.file("huge.las"));
+        expect_failure(refined,
+                       scale > 1e100 ? "overflow the coordinate range" : "the points span");
+        EXPECT_EQ(refined.err.find("out.las"), std::string::npos) << refined.err;
+        EXPECT_FALSE(testing::file_exists(dir.file("out.las")));
+    }
+    const auto info = run_cli("info " + dir.file("huge.las"));
+    EXPECT_EQ(info.exit_code, 0) << info.err;
+    EXPECT_NE(info.out.find("spacing (all)      undefined\nproblem            "), std::string::npos)
+        << info.out;
+    EXPECT_NE(info.out.find("the points span"), std::string::npos) << info.out;
 }
 
 TEST(CliInputs, DevicesAndPipesAreNotRead) {
