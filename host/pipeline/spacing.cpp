@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <utility>
 
 #include "core/constants.hpp"
@@ -107,11 +108,13 @@ void check_against_neighbours(const std::vector<Eigen::Vector3d>& distinct,
     estimate.neighbour_spacing = neighbour_spacing(distinct);
     const double ratio = estimate.spacing / estimate.neighbour_spacing;
     if (ratio <= kDisagreement && ratio >= 1.0 / kDisagreement) return;
-    log_warning("spacing: the x-y area gives " + format_value(estimate.spacing) +
-                " m but the neighbour distances give " + format_value(estimate.neighbour_spacing) +
-                " m (a wall or a line seen from above, very few points, or far outliers?); "
-                "using " +
-                format_value(estimate.neighbour_spacing) + " m (--spacing sets it)");
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "spacing: the x-y area gives %.4g m but the neighbour distances give %.4g m (a "
+                  "wall or a line seen from above, very few points, or far outliers?); using "
+                  "%.4g m (--spacing sets it)",
+                  estimate.spacing, estimate.neighbour_spacing, estimate.neighbour_spacing);
+    log_warning(text);
     estimate.spacing = estimate.neighbour_spacing;
     estimate.from_neighbours = true;
 }

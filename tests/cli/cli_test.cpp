@@ -214,6 +214,25 @@ TEST(CliRefine, RunsThatWouldNotFitStopBeforeTheLists) {
     EXPECT_EQ(run_cli(refine + " --max-memory 1 --steps smooth --quiet").exit_code, 0);
 }
 
+// A 1,450-point wall with one point 20 km away: the spacing (13.79 m before the neighbour check)
+// made `--steps smooth` run 20.7 s; now it is the wall's and the run takes a fraction of a second
+// (ctest's timeout holds the bound, not an assertion on the clock).
+TEST(CliRefine, AWallWithAFarOutlierSmoothsQuickly) {
+    TempDir dir("cli_refine_wall");
+    {
+        std::ofstream wall(dir.file("wall.xyz"));
+        for (int c = 0; c < 58; ++c) {
+            for (int r = 0; r < 25; ++r) wall << 0.25 * c << " 0 " << 0.25 * r << "\n";
+        }
+        wall << "20000 15 3\n";
+    }
+    const auto r = run_cli("refine " + dir.file("wall.xyz") + " " + dir.file("o.xyz") +
+                           " --steps smooth --backend serial");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("the neighbour distances give 0.2216 m"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("spacing 0.2216 m"), std::string::npos) << r.out;
+}
+
 TEST(CliRefine, TinyInputsFinishWithDefinedResults) {
     TempDir dir("cli_tiny");
     std::ofstream(dir.file("one.xyz")) << "500000.0 4000000.0 12.0\n";
