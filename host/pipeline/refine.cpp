@@ -38,7 +38,6 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
     report.smoothed = steps.smooth;
     report.smoothing_seconds = seconds_since(start);
     report.upsampled_points = cloud.size();
-    report.output_points = cloud.size();
     if (report.smoothing.spacing > 0.0) {
         const RefineParams p = params.resolve(report.smoothing.spacing);
         report.params = p;
@@ -61,8 +60,8 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
             report.enhancing_seconds = report.enhancing.seconds;
             report.enhanced = true;
         }
-        report.output_points = cloud.size();
     }
+    // The copies of duplicates come back: the counts cover every point of the input.
     collapse.expand(cloud, directions);
     report.upsampled_points += collapse.duplicates();
     report.output_points = cloud.size();

@@ -148,11 +148,6 @@ py::dict refine_arrays(const DoubleArray& xyz, const std::optional<DoubleArray>&
     return out;
 }
 
-// The backend of a stage function, as --backend and --device choose it.
-std::unique_ptr<Backend> backend_for(const cli::RefineCommandOptions& options) {
-    return cli::make_backend(options);
-}
-
 // The parameters of the stage functions: the refine flags, resolved with the cloud's spacing.
 RefineParams resolved_params(const PointCloud& cloud, const cli::RefineCommandOptions& options) {
     options.params.validate();
@@ -187,7 +182,7 @@ py::array_t<double> normals_of(const DoubleArray& xyz, const std::vector<std::st
     const cli::RefineCommandOptions options = parse_refine_flags(flags);
     PointCloud cloud = cloud_from_arrays(xyz, std::nullopt, std::nullopt);
     const RefineParams p = resolved_params(cloud, options);
-    auto backend = backend_for(options);
+    auto backend = cli::make_backend(options);
     {
         const py::gil_scoped_release release;
         estimate_normals(cloud, p.normals, *backend);
@@ -200,7 +195,7 @@ py::dict boundary_of(const DoubleArray& xyz, const std::optional<DoubleArray>& n
     const cli::RefineCommandOptions options = parse_refine_flags(flags);
     PointCloud cloud = cloud_from_arrays(xyz, normals, std::nullopt);
     const RefineParams p = resolved_params(cloud, options);
-    auto backend = backend_for(options);
+    auto backend = cli::make_backend(options);
     BoundaryDetection detection;
     std::size_t blocks = 0;
     {
