@@ -1,6 +1,7 @@
 #include "core/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <exception>
 #include <string>
@@ -37,6 +38,33 @@ void parallel_for_chunks(std::size_t count,
                 body(begin, end);
             } catch (...) {
                 errors[t] = std::current_exception();
+            }
+        });
+    }
+    for (auto& worker : workers) worker.join();
+    for (const auto& error : errors) {
+        if (error) std::rethrow_exception(error);
+    }
+}
+
+void parallel_for_tasks(std::size_t count, const std::function<void(std::size_t)>& task) {
+    const std::size_t threads = std::min(host_thread_count(), count);
+    if (threads <= 1) {
+        for (std::size_t t = 0; t < count; ++t) task(t);
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> errors(count);
+    std::vector<std::thread> workers;
+    workers.reserve(threads);
+    for (std::size_t w = 0; w < threads; ++w) {
+        workers.emplace_back([&] {
+            for (std::size_t t = next++; t < count; t = next++) {
+                try {
+                    task(t);
+                } catch (...) {
+                    errors[t] = std::current_exception();
+                }
             }
         });
     }

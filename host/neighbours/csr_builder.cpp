@@ -20,15 +20,14 @@ NeighbourLists build_rows(std::size_t count,
         std::max<std::size_t>(1, std::min<std::size_t>(count / 1024 + 1, 64));
     std::vector<std::vector<std::int32_t>> chunk_indices(chunks);
     std::vector<std::size_t> counts(count, 0);
-    parallel_for_chunks(chunks, [&](std::size_t c0, std::size_t c1) {
+    // One task per chunk: parallel_for_chunks would keep these few dozen on one thread.
+    parallel_for_tasks(chunks, [&](std::size_t c) {
         std::vector<std::int32_t> found;
-        for (std::size_t c = c0; c < c1; ++c) {
-            for (std::size_t i = count * c / chunks; i < count * (c + 1) / chunks; ++i) {
-                found.clear();
-                row(i, found);
-                counts[i] = found.size();
-                chunk_indices[c].insert(chunk_indices[c].end(), found.begin(), found.end());
-            }
+        for (std::size_t i = count * c / chunks; i < count * (c + 1) / chunks; ++i) {
+            found.clear();
+            row(i, found);
+            counts[i] = found.size();
+            chunk_indices[c].insert(chunk_indices[c].end(), found.begin(), found.end());
         }
     });
     NeighbourLists lists;

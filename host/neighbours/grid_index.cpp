@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -11,10 +12,15 @@
 namespace lidar_refine {
 namespace {
 
-// Cells a little wider than the largest radius: a neighbour within the radius then lies at most
-// one cell away even after the rounding of (x - min_x) / cell_size.
+// A query reads this many cells on each side of its own: cells are max_radius / kReach wide.
+constexpr std::int64_t kReach = 2;
+// Cells a little wider than max_radius / kReach: a neighbour within the radius then lies at most
+// kReach cells away even after the rounding of (x - min_x) / cell_size.
 constexpr double kCellWidening = 1.0 + 1e-9;
 constexpr double kMaxCells = 4.0e18;  // keys below 2^62
+// A dense cell table costs 4 bytes a cell: used while it stays within a few cells per point.
+constexpr double kDenseCellsPerPoint = 4.0;
+constexpr double kDenseCellsMinimum = 65536.0;
 
 struct Extent {
     double min_x, min_y, max_x, max_y;
@@ -33,13 +39,20 @@ Extent extent_of(const std::vector<Eigen::Vector3d>& points) {
 }
 
 double cell_size_for(double max_radius) {
-    return max_radius * kCellWidening + std::numeric_limits<double>::min();
+    return max_radius / static_cast<double>(kReach) * kCellWidening +
+           std::numeric_limits<double>::min();
+}
+
+// Columns (or rows) of a span `extent` wide: a margin of kReach cells on either side keeps every
+// query's cells in range.
+double cells_across(double extent, double cell) {
+    return std::floor(extent / cell) + 2.0 * static_cast<double>(kReach) + 1.0;
 }
 
 // Whether the cell keys of extent `e` at cells `cell` wide fit below 2^62.
 bool extent_fits(const Extent& e, double cell) {
-    const double columns = std::floor((e.max_x - e.min_x) / cell) + 3.0;
-    const double rows = std::floor((e.max_y - e.min_y) / cell) + 3.0;
+    const double columns = cells_across(e.max_x - e.min_x, cell);
+    const double rows = cells_across(e.max_y - e.min_y, cell);
     return std::isfinite(columns) && std::isfinite(rows) && columns * rows < kMaxCells;
 }
 
@@ -59,101 +72,153 @@ GridIndex::GridIndex(const std::vector<Eigen::Vector3d>& points, double max_radi
         throw InvalidParameter("neighbours: grid radius must be finite and > 0 (got " +
                                std::to_string(max_radius) + ")");
     }
-    if (points.size() > std::numeric_limits<std::uint32_t>::max()) {
+    if (points.size() >= std::numeric_limits<std::uint32_t>::max()) {
         throw InputError("neighbours: too many points for 32-bit indices");
     }
     cell_size_ = cell_size_for(max_radius);
     const std::size_t n = points.size();
-    if (n == 0) {
-        starts_.assign(1, 0);
-        return;
-    }
+    if (n == 0) return;
     const Extent e = extent_of(points);
     if (!extent_fits(e, cell_size_)) {
         throw InvalidParameter("neighbours: the points span too many grid cells for radius " +
                                std::to_string(max_radius));
     }
-    // A margin of one cell on the low side keeps every query's x - 1 and y - 1 cells >= 0.
-    min_x_ = e.min_x - cell_size_;
-    min_y_ = e.min_y - cell_size_;
-    columns_ = static_cast<std::int64_t>(std::floor((e.max_x - min_x_) / cell_size_)) + 2;
-    rows_ = static_cast<std::int64_t>(std::floor((e.max_y - min_y_) / cell_size_)) + 2;
+    // The margin of kReach cells on the low side keeps every query's x - kReach >= 0.
+    min_x_ = e.min_x - static_cast<double>(kReach) * cell_size_;
+    min_y_ = e.min_y - static_cast<double>(kReach) * cell_size_;
+    columns_ = static_cast<std::int64_t>(cells_across(e.max_x - e.min_x, cell_size_));
+    rows_ = static_cast<std::int64_t>(cells_across(e.max_y - e.min_y, cell_size_));
 
     std::vector<std::int64_t> key(n);
     for (std::size_t i = 0; i < n; ++i) {
-        key[i] = cell_y(points[i].y()) * columns_ + cell_x(points[i].x());
+        const auto x = static_cast<std::int64_t>(std::floor((points[i].x() - min_x_) / cell_size_));
+        const auto y = static_cast<std::int64_t>(std::floor((points[i].y() - min_y_) / cell_size_));
+        key[i] = y * columns_ + x;
     }
+    // Sorted by cell, then by index: the order inside a cell never depends on anything but the
+    // input.
     index_of_.resize(n);
-    std::iota(index_of_.begin(), index_of_.end(), 0u);
-    // By cell, then by index: the order inside a cell never depends on anything but the input.
-    std::sort(index_of_.begin(), index_of_.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return key[a] < key[b] || (key[a] == key[b] && a < b);
-    });
-    sorted_.resize(n);
-    for (std::size_t s = 0; s < n; ++s) {
-        sorted_[s] = points[index_of_[s]];
-        const std::int64_t k = key[index_of_[s]];
-        if (keys_.empty() || keys_.back() != k) {
-            keys_.push_back(k);
-            starts_.push_back(static_cast<std::uint32_t>(s));
+    const double cells = static_cast<double>(columns_) * static_cast<double>(rows_);
+    if (cells <= std::max(kDenseCellsMinimum, kDenseCellsPerPoint * static_cast<double>(n))) {
+        // A counting sort: linear in the points, stable in the index.
+        cell_start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
+        for (const std::int64_t k : key) ++cell_start_[static_cast<std::size_t>(k) + 1];
+        std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+        std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) {
+            index_of_[next[static_cast<std::size_t>(key[i])]++] = static_cast<std::uint32_t>(i);
         }
+    } else {
+        std::iota(index_of_.begin(), index_of_.end(), 0u);
+        std::sort(index_of_.begin(), index_of_.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return key[a] < key[b] || (key[a] == key[b] && a < b);
+        });
+        for (std::size_t s = 0; s < n; ++s) {
+            const std::int64_t k = key[index_of_[s]];
+            if (keys_.empty() || keys_.back() != k) {
+                keys_.push_back(k);
+                starts_.push_back(static_cast<std::uint32_t>(s));
+            }
+        }
+        starts_.push_back(static_cast<std::uint32_t>(n));
     }
-    starts_.push_back(static_cast<std::uint32_t>(n));
+    x_.resize(n);
+    y_.resize(n);
+    z_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+        const Eigen::Vector3d& p = points[index_of_[s]];
+        x_[s] = p.x();
+        y_[s] = p.y();
+        z_[s] = p.z();
+    }
 }
 
-std::int64_t GridIndex::cell_x(double x) const {
-    return static_cast<std::int64_t>(std::floor((x - min_x_) / cell_size_));
+std::pair<std::uint32_t, std::uint32_t> GridIndex::row_span(std::int64_t y, std::int64_t x0,
+                                                            std::int64_t x1) const {
+    const std::int64_t first = y * columns_ + x0;
+    const std::int64_t last = y * columns_ + x1;
+    if (!cell_start_.empty()) {
+        return {cell_start_[static_cast<std::size_t>(first)],
+                cell_start_[static_cast<std::size_t>(last) + 1]};
+    }
+    const auto a = std::lower_bound(keys_.begin(), keys_.end(), first);
+    const auto b = std::upper_bound(a, keys_.end(), last);
+    return {starts_[static_cast<std::size_t>(a - keys_.begin())],
+            starts_[static_cast<std::size_t>(b - keys_.begin())]};
 }
 
-std::int64_t GridIndex::cell_y(double y) const {
-    return static_cast<std::int64_t>(std::floor((y - min_y_) / cell_size_));
+inline double GridIndex::distance_sq_to(const Eigen::Vector3d& query, std::uint32_t s) const {
+    // nanoflann's L2 metric: differences query - point, summed x, y, z in order.
+    double distance_sq = 0.0;
+    const double dx = query.x() - x_[s];
+    distance_sq += dx * dx;
+    const double dy = query.y() - y_[s];
+    distance_sq += dy * dy;
+    const double dz = query.z() - z_[s];
+    distance_sq += dz * dz;
+    return distance_sq;
 }
 
 void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
                               std::vector<Neighbour>& out) const {
     out.clear();
-    if (!(radius >= 0.0) || keys_.empty()) return;
-    if (radius > cell_size_) {
+    if (!(radius >= 0.0) || index_of_.empty()) return;
+    if (radius > cell_size_ * static_cast<double>(kReach)) {
         throw InvalidParameter("neighbours: grid query radius " + std::to_string(radius) +
                                " exceeds the grid's cells");
     }
     const double radius_sq = radius * radius;
-    // A query more than a cell beyond the points has no neighbours (and its cell number might
-    // not fit an integer).
+    // A query more than kReach cells beyond the points has no neighbours (and its cell number
+    // might not fit an integer).
     const double fx = std::floor((query.x() - min_x_) / cell_size_);
     const double fy = std::floor((query.y() - min_y_) / cell_size_);
-    if (!(fx >= -1.0 && fx <= static_cast<double>(columns_) && fy >= -1.0 &&
-          fy <= static_cast<double>(rows_))) {
+    const auto reach = static_cast<double>(kReach);
+    if (!(fx >= -reach && fx <= static_cast<double>(columns_) + reach && fy >= -reach &&
+          fy <= static_cast<double>(rows_) + reach)) {
         return;
     }
     const auto qx = static_cast<std::int64_t>(fx);
     const auto qy = static_cast<std::int64_t>(fy);
-    // Clamped to the grid's columns so that a query beyond the points never reads another row.
-    const std::int64_t x0 = std::max<std::int64_t>(qx - 1, 0);
-    const std::int64_t x1 = std::min<std::int64_t>(qx + 1, columns_ - 1);
-    if (x0 > x1) return;
-    for (std::int64_t y = qy - 1; y <= qy + 1; ++y) {
-        // The (up to) three cells of a grid row are consecutive keys.
-        const std::int64_t first = y * columns_ + x0;
-        const std::int64_t last = y * columns_ + x1;
-        auto cell = std::lower_bound(keys_.begin(), keys_.end(), first);
-        for (; cell != keys_.end() && *cell <= last; ++cell) {
-            const auto c = static_cast<std::size_t>(cell - keys_.begin());
-            for (std::uint32_t s = starts_[c]; s < starts_[c + 1]; ++s) {
-                const Eigen::Vector3d& p = sorted_[s];
-                // nanoflann's L2 metric: differences query - point, summed x, y, z in order.
-                double distance_sq = 0.0;
-                const double dx = query.x() - p.x();
-                distance_sq += dx * dx;
-                const double dy = query.y() - p.y();
-                distance_sq += dy * dy;
-                const double dz = query.z() - p.z();
-                distance_sq += dz * dz;
-                if (distance_sq <= radius_sq) out.push_back({index_of_[s], distance_sq});
-            }
+    // Clamped to the grid so that a query beyond the points never reads another row.
+    const std::int64_t x0 = std::max<std::int64_t>(qx - kReach, 0);
+    const std::int64_t x1 = std::min<std::int64_t>(qx + kReach, columns_ - 1);
+    const std::int64_t y0 = std::max<std::int64_t>(qy - kReach, 0);
+    const std::int64_t y1 = std::min<std::int64_t>(qy + kReach, rows_ - 1);
+    if (x0 > x1 || y0 > y1) return;
+    std::pair<std::uint32_t, std::uint32_t> spans[2 * kReach + 1];
+    std::size_t candidates = 0;
+    for (std::int64_t y = y0; y <= y1; ++y) {
+        spans[y - y0] = row_span(y, x0, x1);
+        candidates += spans[y - y0].second - spans[y - y0].first;
+    }
+    // Sorted as 64-bit keys, (the squared distance rounded to float, the sorted slot): integer
+    // compares and 8-byte moves, twice as fast as sorting the (distance, index) pairs. Rounding
+    // to float keeps the order of unequal keys (it is monotonic), so only keys that tie in their
+    // float part can be out of (distance, index) order, and the insertion pass below puts them
+    // right. Every candidate is written and the count advanced only for those inside: no
+    // branch to mispredict on the one test a query makes most.
+    thread_local std::vector<std::uint64_t> keys;
+    keys.resize(candidates);
+    std::size_t count = 0;
+    for (std::int64_t y = y0; y <= y1; ++y) {
+        for (std::uint32_t s = spans[y - y0].first; s < spans[y - y0].second; ++s) {
+            const double distance_sq = distance_sq_to(query, s);
+            const auto rounded = static_cast<float>(distance_sq);
+            std::uint32_t bits = 0;
+            std::memcpy(&bits, &rounded, sizeof bits);
+            keys[count] = (static_cast<std::uint64_t>(bits) << 32) | s;
+            count += distance_sq <= radius_sq ? 1 : 0;
         }
     }
-    std::sort(out.begin(), out.end(), NeighbourOrder{});
+    std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(count));
+    out.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const auto s = static_cast<std::uint32_t>(keys[k] & 0xffffffffu);
+        Neighbour nb{index_of_[s], distance_sq_to(query, s)};
+        std::size_t at = k;
+        for (; at > 0 && NeighbourOrder{}(nb, out[at - 1]); --at) out[at] = out[at - 1];
+        out[at] = nb;
+    }
 }
 
 }  // namespace lidar_refine

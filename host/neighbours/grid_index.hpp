@@ -1,6 +1,7 @@
 #pragma once
 // Fixed-radius neighbour search with cell lists: points sorted by the x-y cell of a uniform grid
-// (cells as wide as the largest query radius), so a query reads the 3 x 3 cells around it. This
+// (cells half as wide as the largest query radius), so a query reads the 5 x 5 cells around it:
+// 6.25 r^2 of area against 9 r^2 for cells of width r, a third fewer candidates. This
 // is what 2.5D aerial points do best: a roof is wide in x-y and thin in z, every cell holds a
 // handful of points, and building and querying are linear in the point count. The k-d tree of
 // PointIndex stays for what a grid does badly (k nearest in sparse areas).
@@ -8,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "neighbours/neighbours.hpp"
@@ -33,17 +35,26 @@ class GridIndex {
                        std::vector<Neighbour>& out) const;
 
   private:
-    std::int64_t cell_x(double x) const;
-    std::int64_t cell_y(double y) const;
+    // The sorted points [begin, end) of the cells x0..x1 of grid row y: consecutive cells of a
+    // row are consecutive in the sorted order.
+    std::pair<std::uint32_t, std::uint32_t> row_span(std::int64_t y, std::int64_t x0,
+                                                     std::int64_t x1) const;
+
+    // Squared distance from `query` to sorted point `s`, as nanoflann sums it.
+    double distance_sq_to(const Eigen::Vector3d& query, std::uint32_t s) const;
 
     double cell_size_ = 0.0;
     double min_x_ = 0.0;
     double min_y_ = 0.0;
     std::int64_t columns_ = 0;
     std::int64_t rows_ = 0;
-    std::vector<std::int64_t> keys_;       // occupied cell keys (y * columns + x), ascending
-    std::vector<std::uint32_t> starts_;    // keys_.size() + 1 offsets into the sorted points
-    std::vector<Eigen::Vector3d> sorted_;  // points in cell order
+    // Dense table (grids of at most a few cells per point): first sorted point of every cell,
+    // columns * rows + 1 entries. Otherwise the occupied cells alone: their keys (y * columns
+    // + x, ascending) and first sorted points (keys_.size() + 1 entries).
+    std::vector<std::uint32_t> cell_start_;
+    std::vector<std::int64_t> keys_;
+    std::vector<std::uint32_t> starts_;
+    std::vector<double> x_, y_, z_;        // points in cell order, coordinate by coordinate
     std::vector<std::uint32_t> index_of_;  // input index of each sorted point
 };
 

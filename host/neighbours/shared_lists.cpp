@@ -7,6 +7,12 @@
 #include "neighbours/stage_lists.hpp"
 
 namespace lidar_refine {
+namespace {
+
+// The pipeline derives at most four radii (boundary, both smoothings, normals).
+constexpr std::size_t kMaxDistinctRadii = 8;
+
+}  // namespace
 
 SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& positions,
                                            const SharedListRadii& radii, RowSearch search)
@@ -25,11 +31,22 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
     const double boundary_outer = std::max(
         radii.boundary_radius, minimum > 0 ? radii.boundary_max_radius : radii.boundary_radius);
     const double boundary_outer_sq = boundary_outer * boundary_outer;
-    std::vector<double> radii_sq;
-    for (const double r : radii.radii) radii_sq.push_back(r * r);
+    // The derived radii are often all one value (the defaults): each distinct one is counted
+    // once and its count shared.
+    std::vector<double> distinct_sq;
+    radius_slot_.clear();
+    for (const double r : radii.radii) {
+        const auto at = std::find(distinct_sq.begin(), distinct_sq.end(), r * r);
+        radius_slot_.push_back(static_cast<std::size_t>(at - distinct_sq.begin()));
+        if (at == distinct_sq.end()) distinct_sq.push_back(r * r);
+    }
+    if (distinct_sq.size() > kMaxDistinctRadii) {
+        throw InvalidParameter("refine: more than " + std::to_string(kMaxDistinctRadii) +
+                               " distinct radii for the shared neighbour lists");
+    }
     self_slot_.assign(n, 0);
     boundary_length_.assign(n, 0);
-    within_.assign(radii.radii.size(), std::vector<std::int32_t>(n, 0));
+    within_.assign(distinct_sq.size(), std::vector<std::int32_t>(n, 0));
     rows_ = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
         thread_local std::vector<Neighbour> found;
         if (grid_) {
@@ -37,24 +54,32 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
         } else {
             tree().radius_search(positions[i], outer, found);
         }
+        // Counted in locals: stores into the per-point arrays inside the loop cost as much as
+        // the query's sorting.
+        std::int32_t counts[kMaxDistinctRadii] = {};
+        std::int32_t boundary_count = 0;
         bool boundary_open = true;
+        row.reserve(found.size());
         for (const Neighbour& nb : found) {
             if (nb.index == i) {
                 self_slot_[i] = static_cast<std::int32_t>(row.size());
                 continue;
             }
+            const double d = nb.distance_sq;
             // The row is a prefix of the (distance, index) order: every point within `keep`,
             // then more until the boundary minimum is reached.
-            if (nb.distance_sq > keep_sq && row.size() >= minimum) break;
+            if (d > keep_sq && row.size() >= minimum) break;
             // The rule of radius_lists_with_minimum: its candidates are a prefix of this row.
-            boundary_open = boundary_open && nb.distance_sq <= boundary_outer_sq &&
-                            (nb.distance_sq <= boundary_sq || row.size() < minimum);
-            if (boundary_open) ++boundary_length_[i];
-            for (std::size_t r = 0; r < radii_sq.size(); ++r) {
-                if (nb.distance_sq <= radii_sq[r]) ++within_[r][i];
+            boundary_open = boundary_open && d <= boundary_outer_sq &&
+                            (d <= boundary_sq || row.size() < minimum);
+            boundary_count += boundary_open ? 1 : 0;
+            for (std::size_t r = 0; r < distinct_sq.size(); ++r) {
+                counts[r] += d <= distinct_sq[r] ? 1 : 0;
             }
             row.push_back(static_cast<std::int32_t>(nb.index));
         }
+        boundary_length_[i] = boundary_count;
+        for (std::size_t r = 0; r < distinct_sq.size(); ++r) within_[r][i] = counts[r];
     });
 }
 
@@ -66,7 +91,7 @@ const PointIndex& SharedNeighbourLists::tree() const {
 
 const std::vector<std::int32_t>& SharedNeighbourLists::within(double radius) const {
     for (std::size_t r = 0; r < radii_.radii.size(); ++r) {
-        if (radii_.radii[r] == radius) return within_[r];
+        if (radii_.radii[r] == radius) return within_[radius_slot_[r]];
     }
     throw InvalidParameter("refine: radius " + std::to_string(radius) +
                            " is not one of the shared neighbour lists' radii");

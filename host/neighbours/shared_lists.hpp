@@ -62,7 +62,8 @@ class SharedNeighbourLists {
     SharedListRadii radii_;
     NeighbourLists rows_;                            // excluding the point itself
     std::vector<std::int32_t> self_slot_;            // where the point itself sorts in its row
-    std::vector<std::vector<std::int32_t>> within_;  // per radius: row prefix within it
+    std::vector<std::size_t> radius_slot_;           // per radius: its slot in within_
+    std::vector<std::vector<std::int32_t>> within_;  // per distinct radius: row prefix within it
     std::vector<std::int32_t> boundary_length_;      // row prefix of boundary candidates
 };
 

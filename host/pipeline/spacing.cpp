@@ -54,16 +54,51 @@ struct Occupancy {
     double inner_fraction = 0.0;
 };
 
+// The occupancy of a grid small enough for a table of every cell (a few cells per point at
+// most): linear in the points, where sorting their keys is not. The same cells as the sorted
+// keys, so the same area and fraction.
+Occupancy occupancy_dense(const std::vector<std::uint64_t>& keys, std::uint64_t columns,
+                          std::uint64_t rows, double cell) {
+    // Indexed x * (rows + 2) + y + 1 with an empty row of cells on either side of y, and an
+    // empty column before x = 0 and after the last, so that no neighbour test leaves the table.
+    const std::uint64_t stride = rows + 2;
+    std::vector<std::uint8_t> occupied((columns + 2) * stride, 0);
+    for (const std::uint64_t key : keys) {
+        occupied[((key >> 32) + 1) * stride + (key & 0xffffffffu) + 1] = 1;
+    }
+    double weighted = 0.0;
+    std::size_t cells = 0;
+    std::size_t inner_cells = 0;
+    for (std::uint64_t c = stride; c < (columns + 1) * stride; ++c) {
+        if (occupied[c] == 0) continue;
+        const bool inner = occupied[c - 1] != 0 && occupied[c + 1] != 0 &&
+                           occupied[c - stride] != 0 && occupied[c + stride] != 0;
+        weighted += inner ? 1.0 : kOutlineCellWeight;
+        ++cells;
+        if (inner) ++inner_cells;
+    }
+    return {weighted * cell * cell, static_cast<double>(inner_cells) / static_cast<double>(cells)};
+}
+
 // The occupied cells of width `cell` whose grid starts at `low`. Cells are packed into one
 // 64-bit key (column-major: x in the high half) so that a plain integer sort dedups them and
 // the y-neighbours of a cell sit next to it in the sorted order.
 Occupancy occupancy(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector2d& low,
                     double cell) {
     std::vector<std::uint64_t> keys(points.size());
+    std::uint64_t columns = 0, rows = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const auto cx = static_cast<std::uint64_t>(std::floor((points[i].x() - low.x()) / cell));
         const auto cy = static_cast<std::uint64_t>(std::floor((points[i].y() - low.y()) / cell));
         keys[i] = (cx << 32) | cy;
+        columns = std::max(columns, cx + 1);
+        rows = std::max(rows, cy + 1);
+    }
+    constexpr double kDenseCellsPerPoint = 4.0;
+    constexpr double kDenseCellsMinimum = 65536.0;
+    if (static_cast<double>(columns + 2) * static_cast<double>(rows + 2) <=
+        std::max(kDenseCellsMinimum, kDenseCellsPerPoint * static_cast<double>(points.size()))) {
+        return occupancy_dense(keys, columns, rows, cell);
     }
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
