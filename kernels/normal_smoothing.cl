@@ -26,8 +26,8 @@ __kernel void normal_smoothing(__global const float* positions, const int stride
         const float3 n_j = lr_load3(normals_in, stride, j);
         const float3 d = lr_offset(positions, stride, i, j);
         const float cosine = lr_dot3(n_p, n_j);
-        const float w = lr_spatial_weight(lr_dot3(d, d), inv_sigma_f_sq) *
-                        lr_influence_weight(1.0f - fabs(cosine), inv_g_scale);
+        const float w =
+            lr_bilateral_weight(lr_dot3(d, d), inv_sigma_f_sq, 1.0f - fabs(cosine), inv_g_scale);
         sum += (cosine < 0.0f ? -w : w) * n_j;
     }
     const float3 n = lr_normalise3_or_zero(sum);

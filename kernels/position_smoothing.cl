@@ -29,8 +29,8 @@ __kernel void position_smoothing(__global const float* positions, const int stri
         const float3 n_j = lr_load3(normals, stride, j);
         const float3 d = lr_offset(positions, stride, i, j);
         const float cosine = lr_dot3(n_p, n_j);
-        const float w = lr_spatial_weight(lr_dot3(d, d), inv_sigma_f_sq) *
-                        lr_influence_weight(1.0f - fabs(cosine), inv_g_scale);
+        const float w =
+            lr_bilateral_weight(lr_dot3(d, d), inv_sigma_f_sq, 1.0f - fabs(cosine), inv_g_scale);
         weighted += w * (lr_dot3(d, n_j) * cosine);
         weight_sum += w;
     }

@@ -30,12 +30,22 @@ RefineSteps parse_steps(const std::string& text) {
     return steps;
 }
 
-std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options) {
+namespace {
+
+OpenClOptions opencl_options(const RefineCommandOptions& options) {
     OpenClOptions cl;
     cl.device = options.device;
+    return cl;
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options,
+                                      std::size_t point_count) {
+    const OpenClOptions cl = opencl_options(options);
     if (options.backend == "serial") return make_reference_backend();
     if (options.backend == "opencl") return make_opencl_backend(cl);
-    if (options.backend == "auto") return make_auto_backend(cl);
+    if (options.backend == "auto") return make_auto_backend(cl, point_count);
     throw UsageError("--backend: '" + options.backend + "' is not one of auto, serial, opencl");
 }
 
@@ -56,7 +66,9 @@ PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOp
     }
     const auto selected = select_points_by_class(input, checked.classes, checked.classes_given);
     PointCloud work = select_points(input, selected);
-    auto backend = make_backend(options);
+    auto backend = make_backend(options, work.size());
+    run.auto_chose_reference =
+        options.backend == "auto" && auto_prefers_reference(opencl_options(options), work.size());
     run.input_points = input.size();
     run.selected_points = selected.size();
     run.refine = refine_point_cloud(work, options.params, *backend, checked.steps, progress);

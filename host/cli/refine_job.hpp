@@ -31,8 +31,9 @@ CheckedRefineOptions check_refine_options(const RefineCommandOptions& options);
 /// The steps of a --steps value (a comma list of smooth, upsample, enhance).
 RefineSteps parse_steps(const std::string& text);
 
-/// The backend --backend and --device ask for.
-std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options);
+/// The backend --backend and --device ask for, for a cloud of `point_count` points (`auto` picks
+/// by size on a CPU device: make_auto_backend in lidar_refine/opencl.hpp).
+std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options, std::size_t point_count);
 
 /// Refines the points of `input` that `checked` selects and returns the whole cloud with them
 /// merged back (inserted points after the originals). An empty `input` is an InputError naming

@@ -116,7 +116,8 @@ std::vector<OptionSpec> refine_option_table(RefineCommandOptions& o) {
          store_string(o.classes)},
         {"--backend",
          {"NAME"},
-         "auto (OpenCL when a device exists), serial or opencl",
+         "auto (OpenCL when a device exists, the reference below 400000 points on a CPU "
+         "device), serial or opencl",
          store_string(o.backend)},
         {"--device",
          {"TEXT"},

@@ -4,6 +4,7 @@
 
 #include "cli/json_writer.hpp"
 #include "lidar_refine/io.hpp"
+#include "lidar_refine/opencl.hpp"
 
 namespace lidar_refine::cli {
 namespace {
@@ -124,11 +125,21 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
     write_file_atomically(path, format_refine_report(run));
 }
 
+namespace {
+
+std::string auto_reference_note() {
+    return ": auto takes it below " + std::to_string(kAutoCpuEngineMinimumPoints) +
+           " points on a CPU device";
+}
+
+}  // namespace
+
 void print_refine_summary(const RefineRun& run) {
     const RefineReport& r = run.refine;
     const SmoothingReport& s = r.smoothing;
-    std::printf("refine: %s: %zu points, %zu refined (%s backend)\n", run.input_path.c_str(),
-                run.input_points, run.selected_points, s.backend.c_str());
+    std::printf("refine: %s: %zu points, %zu refined (%s backend%s)\n", run.input_path.c_str(),
+                run.input_points, run.selected_points, s.backend.c_str(),
+                run.auto_chose_reference ? auto_reference_note().c_str() : "");
     std::printf("  spacing %.4g m%s, %zu roof blocks, %zu boundary points, %zu duplicates\n",
                 s.spacing, s.spacing_estimated ? " (estimated)" : "", s.roof_blocks,
                 s.boundary_points, s.duplicates);

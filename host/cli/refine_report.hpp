@@ -16,7 +16,8 @@ struct RefineRun {
     std::size_t output_points = 0;
     double read_seconds = 0.0;
     double write_seconds = 0.0;
-    RefineReport refine;  ///< what refine_point_cloud did, parameters used included
+    bool auto_chose_reference = false;  ///< `--backend auto` took the reference for the size
+    RefineReport refine;                ///< what refine_point_cloud did, parameters used included
 };
 
 /// The run as JSON (one object, newline-terminated): what --report writes, and the Python

@@ -40,10 +40,14 @@ NeighbourLists build_rows(std::size_t count,
         }
         lists.offsets[i + 1] = static_cast<std::int32_t>(total);
     }
-    lists.indices.reserve(total);
-    for (const auto& part : chunk_indices) {
-        lists.indices.insert(lists.indices.end(), part.begin(), part.end());
-    }
+    // Each chunk is copied to its place in parallel and freed once copied.
+    lists.indices.resize(total);
+    parallel_for_tasks(chunks, [&](std::size_t c) {
+        std::vector<std::int32_t>& part = chunk_indices[c];
+        std::copy(part.begin(), part.end(),
+                  lists.indices.begin() + lists.offsets[count * c / chunks]);
+        std::vector<std::int32_t>().swap(part);
+    });
     return lists;
 }
 

@@ -36,4 +36,22 @@ std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options) {
     }
 }
 
+bool auto_prefers_reference(const OpenClOptions& options, std::size_t point_count) {
+    if (point_count >= kAutoCpuEngineMinimumPoints) return false;
+    try {
+        return select_opencl_device(options).type == "CPU";
+    } catch (const NoDeviceError&) {
+        return false;
+    }
+}
+
+std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options, std::size_t point_count) {
+    if (!auto_prefers_reference(options, point_count)) return make_auto_backend(options);
+    log_info("backend auto: " + std::to_string(point_count) + " points, fewer than " +
+             std::to_string(kAutoCpuEngineMinimumPoints) +
+             " on a CPU device: using the serial reference backend, which is faster there "
+             "(--backend opencl runs the engine)");
+    return make_reference_backend();
+}
+
 }  // namespace lidar_refine

@@ -92,4 +92,19 @@ std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options);
 /// saying why.
 std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options);
 
+/// Below this many points `--backend auto` runs the serial reference when the selected device is
+/// a CPU: the engine's start-up on PoCL (context, kernels from PoCL's cache: about 0.6 s) costs
+/// more than its passes save, and the two meet at 300k - 500k points (docs/performance.md). Not
+/// applied to GPUs, where no crossover has been measured.
+constexpr std::size_t kAutoCpuEngineMinimumPoints = 400000;
+
+/// Whether `--backend auto` runs the serial reference for a cloud of `point_count` points although
+/// a device exists: the selected device is a CPU (checked without starting it) and the cloud has
+/// fewer than kAutoCpuEngineMinimumPoints points. False when no device matches.
+bool auto_prefers_reference(const OpenClOptions& options, std::size_t point_count);
+
+/// make_auto_backend() for a cloud of `point_count` points: the serial reference where
+/// auto_prefers_reference() (with one log_info() line saying why), otherwise as above.
+std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options, std::size_t point_count);
+
 }  // namespace lidar_refine

@@ -182,7 +182,7 @@ py::array_t<double> normals_of(const DoubleArray& xyz, const std::vector<std::st
     const cli::RefineCommandOptions options = parse_refine_flags(flags);
     PointCloud cloud = cloud_from_arrays(xyz, std::nullopt, std::nullopt);
     const RefineParams p = resolved_params(cloud, options);
-    auto backend = cli::make_backend(options);
+    auto backend = cli::make_backend(options, cloud.size());
     {
         const py::gil_scoped_release release;
         estimate_normals(cloud, p.normals, *backend);
@@ -195,7 +195,7 @@ py::dict boundary_of(const DoubleArray& xyz, const std::optional<DoubleArray>& n
     const cli::RefineCommandOptions options = parse_refine_flags(flags);
     PointCloud cloud = cloud_from_arrays(xyz, normals, std::nullopt);
     const RefineParams p = resolved_params(cloud, options);
-    auto backend = cli::make_backend(options);
+    auto backend = cli::make_backend(options, cloud.size());
     BoundaryDetection detection;
     std::size_t blocks = 0;
     {

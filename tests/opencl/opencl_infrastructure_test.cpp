@@ -167,6 +167,40 @@ TEST(OpenClDevices, AutoFallsBackWithOneWarningUnlessRequired) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
+// A small cloud on a CPU device runs on the reference (the engine's start-up costs more than it
+// saves there), a large one on the engine; a missing device still falls back with its warning.
+TEST(OpenClDevices, AutoPicksTheReferenceForSmallCloudsOnACpu) {
+    const OpenClOptions any;
+    const bool cpu = select_opencl_device(any).type == "CPU";
+    std::vector<std::string> infos, warnings;
+    set_log_sink([&](LogLevel level, const std::string& message) {
+        (level == LogLevel::kInfo ? infos : warnings).push_back(message);
+    });
+    const std::size_t small = kAutoCpuEngineMinimumPoints - 1;
+    EXPECT_EQ(auto_prefers_reference(any, small), cpu);
+    EXPECT_FALSE(auto_prefers_reference(any, kAutoCpuEngineMinimumPoints));
+    EXPECT_EQ(make_auto_backend(any, small)->name() == "reference", cpu);
+    EXPECT_EQ(make_auto_backend(any, kAutoCpuEngineMinimumPoints)->name().rfind("opencl", 0), 0u);
+    EXPECT_EQ(infos.size(), cpu ? 1u : 0u);
+    if (cpu) {
+        EXPECT_TRUE(contains(infos[0], std::to_string(small) + " points")) << infos[0];
+    }
+    OpenClOptions absent;
+    absent.device = "no-such-device-xyz";
+    {
+        const ScopedEnv not_required("LIDAR_REFINE_REQUIRE_OPENCL", nullptr);
+        EXPECT_FALSE(auto_prefers_reference(absent, 10));
+        EXPECT_EQ(make_auto_backend(absent, 10)->name(), "reference");
+        ASSERT_EQ(warnings.size(), 1u);
+        EXPECT_TRUE(contains(warnings[0], "no-such-device-xyz")) << warnings[0];
+    }
+    {
+        const ScopedEnv required("LIDAR_REFINE_REQUIRE_OPENCL", "1");
+        EXPECT_THROW(make_auto_backend(absent, 10), NoDeviceError);
+    }
+    set_log_sink(nullptr);
+}
+
 TEST(OpenClKernels, SourcesHaveTheirIncludesExpanded) {
     const std::string source = opencl::kernel_source("normal_estimation.cl");
     EXPECT_FALSE(contains(source, "#include"));
