@@ -50,7 +50,7 @@ function(lidar_refine_test path)
                          PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(name IN ITEMS grid_index memory_estimate metrics morton_order neighbours point_cloud
+foreach(name IN ITEMS grid_index memory_estimate metrics morton_order neighbours parallel point_cloud
                       shared_lists synth synth_truth)
     lidar_refine_test(unit/${name}_test)
 endforeach()

@@ -48,27 +48,28 @@ void parallel_for_chunks(std::size_t count,
 }
 
 void parallel_for_tasks(std::size_t count, const std::function<void(std::size_t)>& task) {
-    const std::size_t threads = std::min(host_thread_count(), count);
-    if (threads <= 1) {
-        for (std::size_t t = 0; t < count; ++t) task(t);
-        return;
-    }
+    // Every task runs even after one fails, on one thread as on many, so that the exception
+    // re-thrown (the lowest task's) never depends on the scheduling.
     std::atomic<std::size_t> next{0};
     std::vector<std::exception_ptr> errors(count);
-    std::vector<std::thread> workers;
-    workers.reserve(threads);
-    for (std::size_t w = 0; w < threads; ++w) {
-        workers.emplace_back([&] {
-            for (std::size_t t = next++; t < count; t = next++) {
-                try {
-                    task(t);
-                } catch (...) {
-                    errors[t] = std::current_exception();
-                }
+    auto work = [&] {
+        for (std::size_t t = next++; t < count; t = next++) {
+            try {
+                task(t);
+            } catch (...) {
+                errors[t] = std::current_exception();
             }
-        });
+        }
+    };
+    const std::size_t threads = std::min(host_thread_count(), count);
+    if (threads <= 1) {
+        work();
+    } else {
+        std::vector<std::thread> workers;
+        workers.reserve(threads);
+        for (std::size_t w = 0; w < threads; ++w) workers.emplace_back(work);
+        for (auto& worker : workers) worker.join();
     }
-    for (auto& worker : workers) worker.join();
     for (const auto& error : errors) {
         if (error) std::rethrow_exception(error);
     }

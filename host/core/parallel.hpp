@@ -19,7 +19,8 @@ void parallel_for_chunks(std::size_t count,
 /// Runs `task(t)` for every t in [0, count) on host_thread_count() threads, each thread taking
 /// the next task not yet started: for a few dozen heavy tasks of uneven cost (parallel_for_chunks
 /// would run fewer than 2048 items on one thread). Deterministic as long as `task` writes only
-/// to task t's own output. Exceptions are re-thrown on the calling thread (the lowest task's).
+/// to task t's own output. Every task runs even when one throws; the lowest task's exception is
+/// then re-thrown on the calling thread.
 void parallel_for_tasks(std::size_t count, const std::function<void(std::size_t)>& task);
 
 /// Runs `body(i)` for every i in [0, count) on the chunks of parallel_for_chunks: the per-point

@@ -1,0 +1,82 @@
+// The host's threading primitives: every item runs exactly once whatever the thread count, and an
+// exception reaches the caller (the lowest task's, so the message never depends on scheduling).
+#include "core/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lidar_refine {
+namespace {
+
+class ScopedThreads {
+  public:
+    explicit ScopedThreads(const char* count) {
+        const char* saved = std::getenv("LIDAR_REFINE_THREADS");
+        had_ = saved != nullptr;
+        if (had_) saved_ = saved;
+        setenv("LIDAR_REFINE_THREADS", count, 1);
+    }
+    ~ScopedThreads() {
+        if (had_) {
+            setenv("LIDAR_REFINE_THREADS", saved_.c_str(), 1);
+        } else {
+            unsetenv("LIDAR_REFINE_THREADS");
+        }
+    }
+
+  private:
+    bool had_ = false;
+    std::string saved_;
+};
+
+TEST(ParallelForTasks, RunsEveryTaskOnceOnAnyThreadCount) {
+    for (const char* threads : {"1", "2", "7"}) {
+        const ScopedThreads scoped(threads);
+        // A few dozen tasks: fewer than parallel_for_chunks would spread over threads.
+        std::vector<std::atomic<int>> runs(37);
+        std::vector<long> results(37, 0);
+        parallel_for_tasks(runs.size(), [&](std::size_t t) {
+            ++runs[t];
+            long sum = 0;
+            for (long k = 0; k < 1000 * static_cast<long>(t + 1); ++k) sum += k % 7;
+            results[t] = sum;
+        });
+        for (std::size_t t = 0; t < runs.size(); ++t) {
+            EXPECT_EQ(runs[t].load(), 1) << threads << " threads, task " << t;
+            long want = 0;
+            for (long k = 0; k < 1000 * static_cast<long>(t + 1); ++k) want += k % 7;
+            EXPECT_EQ(results[t], want) << threads << " threads, task " << t;
+        }
+    }
+}
+
+TEST(ParallelForTasks, RethrowsTheLowestFailingTask) {
+    for (const char* threads : {"1", "2", "5"}) {
+        const ScopedThreads scoped(threads);
+        std::atomic<int> ran{0};
+        try {
+            parallel_for_tasks(20, [&](std::size_t t) {
+                ++ran;
+                if (t == 4 || t == 13) throw std::runtime_error("task " + std::to_string(t));
+            });
+            ADD_FAILURE() << "no exception with " << threads << " threads";
+        } catch (const std::runtime_error& e) {
+            EXPECT_STREQ(e.what(), "task 4") << threads << " threads";
+        }
+        EXPECT_EQ(ran.load(), 20) << "a failing task stops no other";
+    }
+}
+
+TEST(ParallelForTasks, ZeroTasksRunNothing) {
+    bool ran = false;
+    parallel_for_tasks(0, [&](std::size_t) { ran = true; });
+    EXPECT_FALSE(ran);
+}
+
+}  // namespace
+}  // namespace lidar_refine
