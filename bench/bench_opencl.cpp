@@ -194,18 +194,32 @@ void BM_NeighbourLists(benchmark::State& state) {
 // The whole smoothing step (refine_point_cloud with the smoothing step alone: spacing, lists, every
 // stage) from the raw tile, optionally sorted along the Morton curve first and restored to input
 // order after.
+// The raw tile alone (no reference stages run on it), for the step's sizes up to 4M points.
+const PointCloud& raw_tile(std::size_t points) {
+    static std::map<std::size_t, std::unique_ptr<PointCloud>> cache;
+    auto& slot = cache[points];
+    if (!slot) {
+        SceneOptions options;
+        options.target_points = points;
+        options.sampling = Sampling::kScanlines;
+        options.noise_sigma = 0.05;
+        slot = std::make_unique<PointCloud>(make_scene("tile", options).cloud);
+    }
+    return *slot;
+}
+
 void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
-    const Prepared& p = prepared(static_cast<std::size_t>(state.range(0)));
+    const PointCloud& raw = raw_tile(static_cast<std::size_t>(state.range(0)));
     Backend& b = backend(opencl);
     {
-        PointCloud warm = prepared(100000).raw;
+        PointCloud warm = raw_tile(100000);
         refine_point_cloud(warm, RefineParams{}, b,
                            RefineSteps::smoothing_only());  // kernels built before timing
     }
     std::size_t boundary_points = 0;
     for (auto _ : state) {
         state.PauseTiming();
-        PointCloud cloud = p.raw;
+        PointCloud cloud = raw;
         state.ResumeTiming();
         std::vector<std::uint32_t> order;
         if (morton) order = sort_along_morton_curve(cloud);
@@ -215,7 +229,12 @@ void BM_SmoothingStep(benchmark::State& state, bool opencl, bool morton) {
         if (morton) restore_input_order(cloud, order);
     }
     if (boundary_points == 0) state.SkipWithError("no boundary points");
-    count_points(state, p.raw.size());
+    count_points(state, raw.size());
+    // Millions of points per second, inverted: seconds per million points.
+    state.counters["s/Mpoint"] = benchmark::Counter(
+        1e-6 * static_cast<double>(raw.size()) * static_cast<double>(state.iterations()),
+        static_cast<benchmark::Counter::Flags>(benchmark::Counter::kIsRate |
+                                               benchmark::Counter::kInvert));
 }
 
 // Building every kernel from source on a fresh context. PoCL keeps compiled kernels in its disk
@@ -280,9 +299,11 @@ void register_all() {
             const std::string label = std::string("BM_SmoothingStep/") +
                                       (opencl ? "opencl" : "serial") +
                                       (morton ? "/morton" : "/input_order");
+            // 100k, 1M and 4M: the time per point must not grow with n (issue targets).
             benchmark::RegisterBenchmark(label.c_str(), BM_SmoothingStep, opencl, morton)
                 ->Arg(100000)
                 ->Arg(1000000)
+                ->Arg(4000000)
                 ->Unit(benchmark::kMillisecond)
                 ->Iterations(1)
                 ->UseRealTime();

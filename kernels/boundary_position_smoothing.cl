@@ -54,8 +54,8 @@ __kernel void boundary_position_smoothing(
         const float2 e = lr_offset(positions, stride, b, i).xy; /* xy(b_i) - xy(b) */
         const float2 l = bisector2(t_b, t_i);
         const float2 prediction = lr_dot2(l, l) > 0.0f ? e - lr_dot2(e, l) * l : (float2)(0.0f);
-        const float w = lr_spatial_weight(lr_dot2(e, e), inv_sigma_f_sq) *
-                        lr_influence_weight(1.0f - fabs(lr_dot2(t_b, t_i)), inv_g_scale);
+        const float w = lr_bilateral_weight(lr_dot2(e, e), inv_sigma_f_sq,
+                                            1.0f - fabs(lr_dot2(t_b, t_i)), inv_g_scale);
         xy_sum += w * prediction;
         xy_weight += w;
     }
@@ -67,8 +67,8 @@ __kernel void boundary_position_smoothing(
         const int i = block_indices[k];
         const float3 d_i = lr_load3(directions, stride, i);
         const float3 e = lr_offset(positions, stride, b, i); /* b_i - b */
-        const float w = lr_spatial_weight(e.z * e.z, inv_sigma_f_sq) *
-                        lr_influence_weight(1.0f - fabs(lr_dot3(d_b, d_i)), inv_g_scale);
+        const float w = lr_bilateral_weight(e.z * e.z, inv_sigma_f_sq,
+                                            1.0f - fabs(lr_dot3(d_b, d_i)), inv_g_scale);
         const float3 l = bisector3(d_b, d_i);
         z_sum += w * (e.z - lr_dot3(e, l) * l.z);
         z_weight += w;
