@@ -40,9 +40,9 @@ __kernel void boundary_direction_smoothing(__global const float* positions, cons
         float2 xy_i = lr_load3(directions_in, stride, i).xy;
         if (lr_dot2(xy_i, d_b.xy) < 0.0f) xy_i = -xy_i;
         const float2 d = lr_offset(positions, stride, b, i).xy;
-        const float w = lr_bilateral_weight(
-            lr_dot2(d, d), inv_sigma_f_sq, 1.0f - fabs(lr_dot2(t_b, lr_normalise2_or_zero(xy_i))),
-            inv_g_scale);
+        const float w = lr_bilateral_weight(lr_dot2(d, d), inv_sigma_f_sq,
+                                            1.0f - fabs(lr_dot2(t_b, lr_normalise2_or_zero(xy_i))),
+                                            inv_g_scale);
         xy_sum += w * xy_i;
         xy_weight += w;
     }
@@ -54,8 +54,8 @@ __kernel void boundary_direction_smoothing(__global const float* positions, cons
         const float3 d_i = lr_load3(directions_in, stride, i);
         const float cosine = lr_dot3(d_b, d_i);
         const float dz = lr_offset(positions, stride, b, i).z;
-        const float w = lr_bilateral_weight(dz * dz, inv_sigma_f_sq,
-                                            1.0f - fabs(cosine), inv_g_scale);
+        const float w =
+            lr_bilateral_weight(dz * dz, inv_sigma_f_sq, 1.0f - fabs(cosine), inv_g_scale);
         z_sum += w * (cosine < 0.0f ? -d_i.z : d_i.z);
         z_weight += w;
     }
