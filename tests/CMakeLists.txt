@@ -51,7 +51,7 @@ function(lidar_refine_test path)
 endfunction()
 
 foreach(name IN ITEMS grid_index memory_estimate metrics morton_order neighbours parallel point_cloud
-                      shared_lists synth synth_truth)
+                      progress_meter shared_lists synth synth_truth)
     lidar_refine_test(unit/${name}_test)
 endforeach()
 foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data ply xyz)

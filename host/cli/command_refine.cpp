@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <string>
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
@@ -15,10 +17,22 @@ namespace lidar_refine::cli {
 namespace {
 
 // Progress on stderr, only when a person is watching a terminal.
+// One line per stage on a terminal, rewritten as the stage goes: its share done, and for a stage
+// that reports while it runs (the up-sampling passes), the time left at the rate so far.
 ProgressSink make_progress(bool quiet) {
     if (quiet || !::isatty(STDERR_FILENO)) return {};
-    return [](const std::string& stage, double fraction) {
-        std::fprintf(stderr, "\r%-32s %3d%%", stage.c_str(), static_cast<int>(100.0 * fraction));
+    auto started = std::make_shared<std::chrono::steady_clock::time_point>();
+    return [started](const std::string& stage, double fraction) {
+        const auto now = std::chrono::steady_clock::now();
+        if (fraction <= 0.0) *started = now;
+        const double elapsed = std::chrono::duration<double>(now - *started).count();
+        std::string left;
+        if (fraction > 0.0 && fraction < 1.0) {
+            left = "  " + std::to_string(static_cast<long>(elapsed * (1.0 - fraction) / fraction)) +
+                   " s left";
+        }
+        std::fprintf(stderr, "\r%-32s %3d%%%-16s", stage.c_str(),
+                     static_cast<int>(100.0 * fraction), left.c_str());
         if (fraction >= 1.0) std::fprintf(stderr, "\n");
         std::fflush(stderr);
     };

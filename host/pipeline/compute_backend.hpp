@@ -27,6 +27,7 @@
 #include "lidar_refine/stages.hpp"
 #include "neighbours/neighbours.hpp"
 #include "neighbours/shared_lists.hpp"
+#include "pipeline/progress_meter.hpp"
 
 namespace lidar_refine {
 
@@ -42,6 +43,9 @@ struct GapFillRule {
     /// passes only: the line passes keep half their radius.
     double min_separation = 0.0;
     PointLabel label = PointLabel::kInsertedInterior;  ///< label of the inserted points
+    /// The pass's progress as it goes (progress_meter.hpp); empty = none. Never changes what is
+    /// inserted.
+    PassProgress progress;
 };
 
 /// What one gap-filling pass did.
@@ -174,7 +178,8 @@ class ComputeBackend : public Backend {
                                          const GapFillRule& rule) = 0;
 
     /// algorithm.md 3.3: feature detection within `detect_radius` (gamma) with influence angle
-    /// `sigma_g` (radians), then filling around interior and boundary feature points.
+    /// `sigma_g` (radians), then filling around interior and boundary feature points. The whole
+    /// pass reports its progress through `interior.progress`.
     virtual FeatureCounts enhance_features(PointCloud& cloud,
                                            std::vector<Eigen::Vector3d>& directions,
                                            double detect_radius, double sigma_g,

@@ -43,10 +43,10 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
         report.params = p;
         if (steps.upsample) {
             report.interior_upsampling = announced(progress, "interior_upsampling", [&] {
-                return upsample_interior(cloud, p.upsampling, backend);
+                return upsample_interior(cloud, p.upsampling, backend, progress);
             });
             report.boundary_upsampling = announced(progress, "boundary_upsampling", [&] {
-                return upsample_boundary(cloud, directions, p.upsampling, backend);
+                return upsample_boundary(cloud, directions, p.upsampling, backend, progress);
             });
             report.upsampling_seconds =
                 report.interior_upsampling.seconds + report.boundary_upsampling.seconds;
@@ -55,7 +55,8 @@ RefineReport refine_point_cloud(PointCloud& cloud, const RefineParams& params, B
         report.upsampled_points = cloud.size();
         if (steps.enhance && p.enhance.enabled) {
             report.enhancing = announced(progress, "feature_enhancing", [&] {
-                return enhance_features(cloud, directions, p.upsampling, p.enhance, backend);
+                return enhance_features(cloud, directions, p.upsampling, p.enhance, backend,
+                                        progress);
             });
             report.enhancing_seconds = report.enhancing.seconds;
             report.enhanced = true;

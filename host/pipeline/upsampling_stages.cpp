@@ -52,6 +52,12 @@ GapFillRule make_rule(const UpsamplingParams& params, double radius, PointLabel 
     return rule;
 }
 
+// The pass's progress for `sink` as stage `stage`; empty without a sink.
+PassProgress pass_progress(const ProgressSink& sink, const std::string& stage) {
+    if (!sink) return {};
+    return [sink, stage](double fraction) { sink(stage, fraction); };
+}
+
 UpsamplingReport make_report(const std::string& name, const PassCounts& counts, double seconds) {
     UpsamplingReport report;
     report.name = name;
@@ -74,7 +80,7 @@ PassCounts& PassCounts::operator+=(const PassCounts& other) {
 }
 
 UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& params,
-                                   Backend& backend) {
+                                   Backend& backend, const ProgressSink& progress) {
     const auto start = Clock::now();
     require_upsampling(params);
     require_cloud(cloud, false, "upsample_interior");
@@ -82,21 +88,24 @@ UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& pa
     if (!cloud.empty()) {
         auto rule = make_rule(params, params.gamma, PointLabel::kInsertedInterior);
         rule.min_separation = params.min_separation * params.gamma;
+        rule.progress = pass_progress(progress, "interior_upsampling");
         counts = passes_of(backend).upsample_interior(cloud, rule);
     }
     return make_report("interior_upsampling", counts, seconds_since(start));
 }
 
 UpsamplingReport upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
-                                   const UpsamplingParams& params, Backend& backend) {
+                                   const UpsamplingParams& params, Backend& backend,
+                                   const ProgressSink& progress) {
     const auto start = Clock::now();
     require_upsampling(params);
     require_cloud(cloud, true, "upsample_boundary");
     require_directions(cloud, directions, "upsample_boundary");
     PassCounts counts;
     if (!cloud.empty()) {
-        counts = passes_of(backend).upsample_boundary(
-            cloud, directions, make_rule(params, params.gamma, PointLabel::kInsertedBoundary));
+        GapFillRule rule = make_rule(params, params.gamma, PointLabel::kInsertedBoundary);
+        rule.progress = pass_progress(progress, "boundary_upsampling");
+        counts = passes_of(backend).upsample_boundary(cloud, directions, rule);
     }
     directions.resize(cloud.size(), Eigen::Vector3d::Zero());
     return make_report("boundary_upsampling", counts, seconds_since(start));
@@ -104,7 +113,7 @@ UpsamplingReport upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3
 
 EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                const UpsamplingParams& params, const FeatureEnhanceParams& enhance,
-                               Backend& backend) {
+                               Backend& backend, const ProgressSink& progress) {
     const auto start = Clock::now();
     require_upsampling(params);
     enhance.validate();
@@ -122,6 +131,7 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
     if (enhance.enabled && !cloud.empty()) {
         auto rule = make_rule(params, enhance.gamma_enhance, PointLabel::kInsertedFeature);
         rule.min_separation = enhance.min_separation * enhance.gamma_enhance;
+        rule.progress = pass_progress(progress, "feature_enhancing");
         const FeatureCounts counts = passes_of(backend).enhance_features(
             cloud, directions, params.gamma, degrees_to_radians(params.sigma_g_deg), rule, rule);
         report.interior_features = counts.interior_features;

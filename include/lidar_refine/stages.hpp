@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "lidar_refine/backend.hpp"
+#include "lidar_refine/log.hpp"
 #include "lidar_refine/params.hpp"
 #include "lidar_refine/point_cloud.hpp"
 
@@ -150,8 +151,11 @@ struct UpsamplingReport {
 /// "Interior gap filling"; 0 restores the paper's rule); a gap must exceed theta_c by 1e-9 rad (a
 /// regular grid's exact 90-degree gaps stay closed); a gap is tried once per point, even when the
 /// inserted point lands outside N_gamma(p), so the loop cannot repeat itself.
+///
+/// `progress`, when set, hears ("interior_upsampling", fraction) a few times a second while the
+/// pass runs (fractions in (0, 1), never decreasing; the caller announces 0 and 1).
 UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& params,
-                                   Backend& backend);
+                                   Backend& backend, const ProgressSink& progress = {});
 
 /// algorithm.md 3.2 (paper 5.2): boundary gap filling along the boundary lines, in 1D. One pass
 /// over the boundary points (label kBoundary, then inserted ones as they are appended) in index
@@ -171,8 +175,10 @@ UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& pa
 /// or holds a non-finite entry; InvalidParameter as upsample_interior.
 /// Differs from the paper: the paper reuses the 2D angular detector on boundary neighbours,
 /// which on a line always sees a gap of pi; the 1D side rule is algorithm.md 3.2.
+/// `progress` as in upsample_interior, stage "boundary_upsampling".
 UpsamplingReport upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
-                                   const UpsamplingParams& params, Backend& backend);
+                                   const UpsamplingParams& params, Backend& backend,
+                                   const ProgressSink& progress = {});
 
 /// What feature enhancing did.
 struct EnhanceReport {
@@ -204,8 +210,9 @@ struct EnhanceReport {
 /// features), the same-normal neighbourhood leaves boundary points out (so rims are features
 /// of the interior too), inserted points join only as said above (joining unconditionally
 /// spreads the fine sampling over whole roofs), and new points keep min_separation.
+/// `progress` as in upsample_interior, stage "feature_enhancing".
 EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                const UpsamplingParams& params, const FeatureEnhanceParams& enhance,
-                               Backend& backend);
+                               Backend& backend, const ProgressSink& progress = {});
 
 }  // namespace lidar_refine

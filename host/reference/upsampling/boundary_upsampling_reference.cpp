@@ -104,9 +104,11 @@ PassCounts ReferenceBackend::upsample_boundary(PointCloud& cloud,
     PassCounts counts;
     LineGapFiller filler(state, params);
     // As in the interior pass, inserted boundary points are visited as they are appended.
+    ProgressMeter meter(params.progress);
     for (std::size_t b = 0; b < state.size(); ++b) {
         const PointLabel label = state.cloud().labels[b];
         if (label == PointLabel::kBoundary || label == params.label) filler.fill(b, counts);
+        meter.update(static_cast<double>(b + 1) / static_cast<double>(state.size()));
     }
     return counts;
 }

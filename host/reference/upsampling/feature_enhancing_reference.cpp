@@ -90,13 +90,15 @@ class FeatureDetector {
 // reach bounds the chain: it never spreads beyond the detector's radius around a feature.
 template <class Filler, class Test>
 void fill_queue(InsertionState& state, const std::vector<std::size_t>& features, double reach,
-                Filler& filler, Test&& test, PassCounts& counts) {
+                Filler& filler, Test&& test, PassCounts& counts, ProgressMeter& meter,
+                double progress_from, double progress_to) {
     struct Entry {
         std::size_t point, root;
     };
     std::deque<Entry> queue;
     for (const std::size_t f : features) queue.push_back({f, f});
     const double reach_sq = reach * reach;
+    std::size_t done = 0;
     while (!queue.empty()) {
         const Entry entry = queue.front();
         queue.pop_front();
@@ -108,6 +110,10 @@ void fill_queue(InsertionState& state, const std::vector<std::size_t>& features,
                 queue.push_back({i, entry.root});
             }
         }
+        // The queue grows with what is inserted: the share of the work seen so far done.
+        ++done;
+        meter.update(progress_from + (progress_to - progress_from) * static_cast<double>(done) /
+                                         static_cast<double>(done + queue.size()));
     }
 }
 
@@ -125,12 +131,15 @@ FeatureCounts ReferenceBackend::enhance_features(PointCloud& cloud,
     FeatureDetector line_test(state, detect_radius, sigma_g, boundary.theta_c);
     std::vector<std::size_t> surface_features, line_features;
     const std::size_t start = state.size();
+    // Progress in thirds (detection, surface filling, line filling): a display, not a measure.
+    ProgressMeter meter(interior.progress);
     for (std::size_t p = 0; p < start; ++p) {
         if (is_boundary(state.cloud().labels[p])) {
             if (line_test.near_line_feature(p)) line_features.push_back(p);
         } else if (surface_test.near_surface_feature(p)) {
             surface_features.push_back(p);
         }
+        meter.update(static_cast<double>(p + 1) / static_cast<double>(start) / 3.0);
     }
     counts.interior_features = surface_features.size();
     counts.boundary_features = line_features.size();
@@ -141,13 +150,15 @@ FeatureCounts ReferenceBackend::enhance_features(PointCloud& cloud,
     SurfaceGapFiller surface(state, interior);
     fill_queue(
         state, surface_features, detect_radius, surface,
-        [&](std::size_t i) { return surface_test.near_surface_feature(i); }, counts.interior);
+        [&](std::size_t i) { return surface_test.near_surface_feature(i); }, counts.interior, meter,
+        1.0 / 3.0, 2.0 / 3.0);
     const auto line_start = Clock::now();
     counts.interior_seconds = seconds_between(surface_start, line_start);
     LineGapFiller line(state, boundary);
     fill_queue(
         state, line_features, detect_radius, line,
-        [&](std::size_t i) { return line_test.near_line_feature(i); }, counts.boundary);
+        [&](std::size_t i) { return line_test.near_line_feature(i); }, counts.boundary, meter,
+        2.0 / 3.0, 1.0);
     counts.boundary_seconds = seconds_since(line_start);
     return counts;
 }

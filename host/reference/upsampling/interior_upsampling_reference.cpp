@@ -110,9 +110,11 @@ PassCounts ReferenceBackend::upsample_interior(PointCloud& cloud, const GapFillR
     // Inserted points are interior points too (paper: "added ... as an interior point"), so
     // the pass reaches them as they are appended; every visited point ends with its gaps
     // closed or tried, which feature detection (3.3) relies on.
+    ProgressMeter meter(params.progress);
     for (std::size_t p = 0; p < state.size(); ++p) {
         const PointLabel label = state.cloud().labels[p];
         if (label == PointLabel::kInterior || label == params.label) filler.fill(p, counts);
+        meter.update(static_cast<double>(p + 1) / static_cast<double>(state.size()));
     }
     return counts;
 }
