@@ -79,6 +79,8 @@ std::string scene_list() {
 
 }  // namespace
 
+std::vector<OptionSpec> scene_option_table(SceneOptions& options) { return scene_options(options); }
+
 void parse_scene_flags(const std::vector<std::string>& flags, SceneOptions& options) {
     options.noise_sigma = -1.0;  // the scene's own default unless --noise is given
     const auto positional = parse_arguments(flags, scene_options(options), "synth");

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/arguments.hpp"
+
 namespace lidar_refine {
 struct SceneOptions;
 }
@@ -18,6 +20,7 @@ int run_synth(const std::vector<std::string>& args);
 int run_eval(const std::vector<std::string>& args);
 int run_convert(const std::vector<std::string>& args);
 int run_devices(const std::vector<std::string>& args);
+int run_bench(const std::vector<std::string>& args);
 
 /// Runs `arguments` (the command name first, as after the program name on a command line):
 /// prints errors on stderr and returns the exit status (0, 1 or 2).
@@ -25,6 +28,10 @@ int run_command_line(const std::vector<std::string>& arguments);
 
 /// Sends the library's warnings to stderr, prefixed "lidar-refine: warning:".
 void log_warnings_to_stderr();
+
+/// The option table of `synth`'s scene flags (--points, --sampling, --noise, ...), writing into
+/// `options`: shared with `bench`.
+std::vector<OptionSpec> scene_option_table(SceneOptions& options);
 
 /// Parses the options of `synth` (the flags after SCENE OUTPUT, no positional argument) into
 /// `options`, as the command does: the scene's own noise unless --noise is given.

@@ -18,6 +18,7 @@ void print_usage(std::FILE* out) {
                  "  eval SCENE CLOUD      JSON metrics of CLOUD against SCENE's truth\n"
                  "  convert INPUT OUTPUT  read and write with no processing\n"
                  "  devices               list the OpenCL devices (for --device)\n"
+                 "  bench                 time every stage on the reference and on OpenCL\n"
                  "\n"
                  "`lidar-refine COMMAND --help` lists a command's options.\n"
                  "Exit status: 0 success, 1 input or runtime error, 2 usage error.\n",

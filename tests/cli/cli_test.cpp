@@ -396,3 +396,39 @@ TEST(CliOutputs, InterruptedWritesLeaveNothingBehind) {
 
 }  // namespace
 }  // namespace lidar_refine
+
+namespace lidar_refine {
+namespace {
+
+bool has(const std::string& text, const std::string& fragment) {
+    return text.find(fragment) != std::string::npos;
+}
+
+// `bench` times every stage on the reference and, where a device exists, on the engine, and
+// writes the same as JSON; bad flags are usage errors.
+TEST(CliBench, TimesEveryStageOnEachBackend) {
+    testing::TempDir dir("cli_bench");
+    const auto run =
+        testing::run_cli("bench --points 3000 --seed 2 --report " + dir.file("b.json"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    for (const char* stage : {"spacing", "neighbour_lists", "boundary_detection",
+                              "position_smoothing", "boundary_position_smoothing", "total"}) {
+        EXPECT_TRUE(has(run.out, std::string("\n") + stage + " ")) << stage << "\n" << run.out;
+    }
+    const std::string report = testing::read_file_bytes(dir.file("b.json"));
+    EXPECT_TRUE(has(report, "\"name\": \"neighbour_lists\"")) << report;
+    EXPECT_TRUE(has(report, "\"serial_seconds\"")) << report;
+    if (LIDAR_REFINE_WITH_OPENCL) {
+        EXPECT_TRUE(has(run.out, "serial/opencl")) << run.out;
+        EXPECT_TRUE(has(report, "\"opencl_seconds\"")) << report;
+    } else {
+        EXPECT_TRUE(has(run.out, "device: none")) << run.out;
+        EXPECT_FALSE(has(report, "\"opencl_seconds\"")) << report;
+    }
+    EXPECT_EQ(testing::run_cli("bench --bogus").exit_code, 2);
+    EXPECT_EQ(testing::run_cli("bench --points 3000 --steps nope").exit_code, 2);
+    EXPECT_EQ(testing::run_cli("bench extra").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace lidar_refine
