@@ -31,13 +31,34 @@ void OpenClBackend::detect_boundary(const std::vector<Eigen::Vector3d>& position
                                     const std::vector<Eigen::Vector3d>& normals,
                                     const NeighbourLists& neighbours, const BoundaryParams& params,
                                     BoundaryDetection& out) {
+    run_boundary_detection(positions, normals, neighbours, nullptr, params, out);
+}
+
+void OpenClBackend::detect_boundary_consuming(const std::vector<Eigen::Vector3d>& positions,
+                                              const std::vector<Eigen::Vector3d>& normals,
+                                              NeighbourLists&& neighbours,
+                                              const BoundaryParams& params,
+                                              BoundaryDetection& out) {
+    run_boundary_detection(positions, normals, neighbours, &neighbours, params, out);
+}
+
+void OpenClBackend::run_boundary_detection(const std::vector<Eigen::Vector3d>& positions,
+                                           const std::vector<Eigen::Vector3d>& normals,
+                                           const NeighbourLists& neighbours,
+                                           NeighbourLists* release, const BoundaryParams& params,
+                                           BoundaryDetection& out) {
     const std::size_t n = positions.size();
     require_size("detect_boundary: normals", normals.size(), n);
     cl_command_queue queue = begin_pass(positions);
     upload_rows(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a,
                 holders_.lists_a);
-    upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
     workspace_.ints_in.upload(queue, radius_prefix_counts(positions, neighbours, params.radius));
+    if (release != nullptr) {
+        // The device has the rows: the host's copy goes, and the slot mirrors no host object.
+        *release = NeighbourLists{};
+        holders_.lists_a = nullptr;
+    }
+    upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
     workspace_.flags.resize(queue, n);
     workspace_.floats_a.resize(queue, n);
     workspace_.floats_b.resize(queue, n);
@@ -66,6 +87,9 @@ void OpenClBackend::detect_boundary(const std::vector<Eigen::Vector3d>& position
     out.largest_gap.assign(gaps.begin(), gaps.end());
     out.centroid_offset.assign(offsets.begin(), offsets.end());
     out.kept_count.assign(kept.begin(), kept.end());
+    // The candidate rows are the step's largest lists; no later pass reads them, and keeping
+    // the slot's capacity would hold them through the smoothing stages.
+    if (release != nullptr) workspace_.lists_a.release();
 }
 
 }  // namespace lidar_refine::opencl

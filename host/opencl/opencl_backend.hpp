@@ -42,6 +42,10 @@ class OpenClBackend final : public ComputeBackend {
                          const std::vector<Eigen::Vector3d>& normals,
                          const NeighbourLists& neighbours, const BoundaryParams& params,
                          BoundaryDetection& out) override;
+    void detect_boundary_consuming(const std::vector<Eigen::Vector3d>& positions,
+                                   const std::vector<Eigen::Vector3d>& normals,
+                                   NeighbourLists&& neighbours, const BoundaryParams& params,
+                                   BoundaryDetection& out) override;
     void smooth_normals(const std::vector<Eigen::Vector3d>& positions,
                         const std::vector<Eigen::Vector3d>& normals_in,
                         const NeighbourLists& neighbours, const NormalSmoothingParams& params,
@@ -112,6 +116,12 @@ class OpenClBackend final : public ComputeBackend {
         holder = is_held(input) ? input : nullptr;
     }
     // Runs `kernel` over `count` points and downloads its 3-component output (vectors_out).
+    // detect_boundary; with `release` set, frees *release once the rows are on the device and
+    // the device rows after the pass.
+    void run_boundary_detection(const std::vector<Eigen::Vector3d>& positions,
+                                const std::vector<Eigen::Vector3d>& normals,
+                                const NeighbourLists& neighbours, NeighbourLists* release,
+                                const BoundaryParams& params, BoundaryDetection& out);
     void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
 
     Session session_;

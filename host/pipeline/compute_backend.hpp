@@ -104,6 +104,18 @@ class ComputeBackend : public Backend {
                                  const NeighbourLists& neighbours, const BoundaryParams& params,
                                  BoundaryDetection& out) = 0;
 
+    /// detect_boundary() on lists the caller has no further use for (`neighbours` is left
+    /// empty): a backend that copies them to a device frees the host copy once copied, and the
+    /// device copy after the pass, so that the step's largest lists (about 44 ids a point) are
+    /// neither held twice nor kept for the stages after.
+    virtual void detect_boundary_consuming(const std::vector<Eigen::Vector3d>& positions,
+                                           const std::vector<Eigen::Vector3d>& normals,
+                                           NeighbourLists&& neighbours,
+                                           const BoundaryParams& params, BoundaryDetection& out) {
+        detect_boundary(positions, normals, neighbours, params, out);
+        neighbours = NeighbourLists{};
+    }
+
     /// algorithm.md 2.1: one Jacobi pass of bilateral normal smoothing over `neighbours` (N_r(p),
     /// including p). Output normals are unit length.
     virtual void smooth_normals(const std::vector<Eigen::Vector3d>& positions,

@@ -4,6 +4,7 @@
 // them with lists it built itself and parameters it validated itself.
 
 #include <string>
+#include <utility>
 
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
@@ -63,9 +64,10 @@ BoundaryDetection detect_boundary(PointCloud& cloud, const BoundaryParams& param
 }
 
 BoundaryDetection detect_boundary_with_lists(PointCloud& cloud, const BoundaryParams& params,
-                                             Backend& backend, const NeighbourLists& lists) {
+                                             Backend& backend, NeighbourLists lists) {
     BoundaryDetection detection;
-    passes_of(backend).detect_boundary(cloud.positions, cloud.normals, lists, params, detection);
+    passes_of(backend).detect_boundary_consuming(cloud.positions, cloud.normals, std::move(lists),
+                                                 params, detection);
     cloud.labels.resize(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         cloud.labels[i] = detection.flags[i] != 0 ? PointLabel::kBoundary : PointLabel::kInterior;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/morton_order.hpp"
 #include "lidar_refine/log.hpp"
@@ -219,8 +220,7 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
     });
     stages.run("boundary_detection", 1, [&] {
         const BoundaryDetection detection =
-            detect_boundary_with_lists(cloud, p.boundary, backend, lists.boundary);
-        lists.boundary = NeighbourLists{};
+            detect_boundary_with_lists(cloud, p.boundary, backend, std::move(lists.boundary));
         report.boundary_points = 0;
         for (const std::uint8_t flag : detection.flags) report.boundary_points += flag != 0;
         return report.boundary_points;

@@ -18,9 +18,10 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
                                            const NeighbourLists& lists);
 
 /// detect_boundary; `lists` = radius_lists_with_minimum(positions, params.radius,
-/// params.max_radius, 2 * params.min_neighbours).
+/// params.max_radius, 2 * params.min_neighbours), taken over and freed as soon as the backend
+/// allows (ComputeBackend::detect_boundary_consuming).
 BoundaryDetection detect_boundary_with_lists(PointCloud& cloud, const BoundaryParams& params,
-                                             Backend& backend, const NeighbourLists& lists);
+                                             Backend& backend, NeighbourLists lists);
 
 /// smooth_normals; `lists` = radius_lists_with_self(positions, params.radius).
 void smooth_normals_with_lists(PointCloud& cloud, const NormalSmoothingParams& params,

@@ -17,6 +17,10 @@
 #include <string>
 
 #include "lidar_refine/refine.hpp"
+#include "lidar_refine/stages.hpp"
+#include "neighbours/stage_lists.hpp"
+#include "pipeline/compute_backend.hpp"
+#include "pipeline/stage_functions.hpp"
 #include "support/cli_runner.hpp"
 #include "support/opencl_fixtures.hpp"
 #include "synth/synth.hpp"
@@ -112,6 +116,36 @@ TEST(OpenClDeterminism, HeldInputsDoNotOutliveTheirStage) {
     refine_point_cloud(other, RefineParams{}, *reused, RefineSteps::smoothing_only());
     EXPECT_EQ(refine_bytes(*reused), fresh);
     EXPECT_EQ(refine_bytes(*reused), fresh);
+}
+
+// Boundary detection on lists it may free (the smoothing step's largest: freed on the host once
+// on the device, and on the device after the pass) finds exactly what it finds on lists it only
+// reads, and a later pass on the same backend still gets what it asks for.
+TEST(OpenClDeterminism, ConsumedCandidateListsDetectTheSame) {
+    PointCloud cloud = input_cloud();
+    const auto backend = testing::make_test_opencl_backend();
+    const RefineParams p =
+        RefineParams{}.resolve(estimate_spacing(cloud, RefineParams{}.spacing).spacing);
+    estimate_normals(cloud, p.normals, *backend);
+    compute_roof_blocks(cloud, p.boundary);
+    const NeighbourLists lists =
+        radius_lists_with_minimum(cloud.positions, p.boundary.radius, p.boundary.max_radius,
+                                  boundary_candidate_minimum(p.boundary));
+    BoundaryDetection read_only, consumed;
+    passes_of(*backend).detect_boundary(cloud.positions, cloud.normals, lists, p.boundary,
+                                        read_only);
+    NeighbourLists given = lists;
+    passes_of(*backend).detect_boundary_consuming(cloud.positions, cloud.normals, std::move(given),
+                                                  p.boundary, consumed);
+    EXPECT_TRUE(given.indices.empty());
+    EXPECT_EQ(consumed.flags, read_only.flags);
+    EXPECT_EQ(consumed.largest_gap, read_only.largest_gap);
+    EXPECT_EQ(consumed.centroid_offset, read_only.centroid_offset);
+    EXPECT_EQ(consumed.kept_count, read_only.kept_count);
+    BoundaryDetection again;
+    passes_of(*backend).detect_boundary(cloud.positions, cloud.normals, lists, p.boundary, again);
+    EXPECT_EQ(again.flags, read_only.flags);
+    EXPECT_EQ(again.kept_count, read_only.kept_count);
 }
 
 }  // namespace

@@ -39,6 +39,23 @@ void DeviceBuffer::resize(cl_command_queue queue, std::size_t count) {
     size_ = count;
 }
 
+void DeviceBuffer::discard_and_resize(std::size_t count) {
+    if (count > capacity_) {
+        mem_ = MemHandle();  // released before the new one is made
+        size_ = 0;
+        capacity_ = 0;
+        allocate(count);
+    }
+    size_ = count;
+}
+
+void DeviceBuffer::release() {
+    mem_ = MemHandle();
+    size_ = 0;
+    capacity_ = 0;
+    allocate(1);
+}
+
 void DeviceBuffer::write(cl_command_queue queue, const void* data, std::size_t count,
                          std::size_t offset) {
     if (count == 0) return;

@@ -26,6 +26,11 @@ class DeviceBuffer {
     /// Sets the size; growing past the capacity reallocates (by at least half) and keeps the
     /// first size() elements. Elements past the old size are unspecified.
     void resize(cl_command_queue queue, std::size_t count);
+    /// Sets the size with every element unspecified: growing past the capacity frees the old
+    /// buffer before allocating exactly `count`, so that the two are never held together.
+    void discard_and_resize(std::size_t count);
+    /// Frees the memory: size 0, capacity 1 (OpenCL has no empty buffer).
+    void release();
     /// Writes `count` elements from host memory at element `offset` (blocking).
     void write(cl_command_queue queue, const void* data, std::size_t count, std::size_t offset);
     /// Reads `count` elements at element `offset` into host memory (blocking).
@@ -49,7 +54,7 @@ class Buffer : public DeviceBuffer {
 
     /// Replaces the content with `values`.
     void upload(cl_command_queue queue, const std::vector<T>& values) {
-        resize(queue, values.size());
+        discard_and_resize(values.size());
         write(queue, values.data(), values.size(), 0);
     }
     /// Appends `values` after the current content.

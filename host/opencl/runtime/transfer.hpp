@@ -32,6 +32,11 @@ void download_vectors(cl_command_queue queue, const PointField& field,
 /// CSR neighbour lists on the device.
 struct DeviceLists {
     explicit DeviceLists(cl_context context) : offsets(context), indices(context) {}
+    /// Frees both buffers' memory (DeviceBuffer::release).
+    void release() {
+        offsets.release();
+        indices.release();
+    }
     Buffer<cl_int> offsets;
     Buffer<cl_int> indices;
 };
