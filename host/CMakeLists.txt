@@ -3,8 +3,8 @@
 # a new file is added here on purpose.
 
 set(core_sources
-    core/log.cpp core/morton_order.cpp core/parallel.cpp core/params.cpp core/point_cloud.cpp
-    core/validation.cpp)
+    core/discard_pages.cpp core/log.cpp core/morton_order.cpp core/parallel.cpp core/params.cpp
+    core/point_cloud.cpp core/validation.cpp)
 set(neighbours_sources
     neighbours/csr_builder.cpp neighbours/grid_index.cpp neighbours/neighbours.cpp
     neighbours/shared_lists.cpp

@@ -50,8 +50,8 @@ function(lidar_refine_test path)
                          PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(name IN ITEMS grid_index memory_estimate metrics morton_order neighbours parallel point_cloud
-                      progress_meter shared_lists synth synth_truth)
+foreach(name IN ITEMS discard_pages grid_index memory_estimate metrics morton_order neighbours parallel
+                      point_cloud progress_meter shared_lists synth synth_truth)
     lidar_refine_test(unit/${name}_test)
 endforeach()
 foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data ply xyz)

@@ -1,4 +1,6 @@
 // algorithm.md section 1 + D5: boundary detection on the device (kernels/boundary_detection.cl).
+#include <utility>
+
 #include "core/parallel.hpp"
 #include "opencl/opencl_backend.hpp"
 
@@ -50,13 +52,15 @@ void OpenClBackend::run_boundary_detection(const std::vector<Eigen::Vector3d>& p
     const std::size_t n = positions.size();
     require_size("detect_boundary: normals", normals.size(), n);
     cl_command_queue queue = begin_pass(positions);
-    upload_rows(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a,
-                holders_.lists_a);
     workspace_.ints_in.upload(queue, radius_prefix_counts(positions, neighbours, params.radius));
     if (release != nullptr) {
-        // The device has the rows: the host's copy goes, and the slot mirrors no host object.
-        *release = NeighbourLists{};
+        // The host's rows go as they reach the device; the slot mirrors no host object.
         holders_.lists_a = nullptr;
+        upload_lists_releasing(queue, std::move(*release), n, "detect_boundary: neighbour lists",
+                               workspace_.lists_a);
+    } else {
+        upload_rows(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a,
+                    holders_.lists_a);
     }
     upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
     workspace_.flags.resize(queue, n);

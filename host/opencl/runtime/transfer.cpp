@@ -1,7 +1,9 @@
 #include "opencl/runtime/transfer.hpp"
 
+#include <algorithm>
 #include <atomic>
 
+#include "core/discard_pages.hpp"
 #include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
 
@@ -43,8 +45,10 @@ void download_vectors(cl_command_queue queue, const PointField& field,
         n, [&](std::size_t i) { out[i] = Eigen::Vector3d(soa[i], soa[n + i], soa[2 * n + i]); });
 }
 
-void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
-                  const std::string& what, DeviceLists& out) {
+namespace {
+
+// The checks of upload_lists: one row per point, well-formed offsets, ids in range.
+void check_lists(const NeighbourLists& lists, std::size_t point_count, const std::string& what) {
     require_size(what + " rows", lists.point_count(), point_count);
     if (lists.offsets.front() != 0 ||
         static_cast<std::size_t>(lists.offsets.back()) != lists.indices.size()) {
@@ -73,8 +77,31 @@ void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size
                          " has decreasing offsets or an id outside [0, " +
                          std::to_string(point_count) + ")");
     }
+}
+
+}  // namespace
+
+void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
+                  const std::string& what, DeviceLists& out) {
+    check_lists(lists, point_count, what);
     out.offsets.upload(queue, lists.offsets);
     out.indices.upload(queue, lists.indices);
+}
+
+void upload_lists_releasing(cl_command_queue queue, NeighbourLists&& lists, std::size_t point_count,
+                            const std::string& what, DeviceLists& out) {
+    check_lists(lists, point_count, what);
+    out.offsets.upload(queue, lists.offsets);
+    // 16 MiB slices: few enough writes, little held twice.
+    constexpr std::size_t kSlice = std::size_t{1} << 22;
+    const std::size_t total = lists.indices.size();
+    out.indices.discard_and_resize(total);
+    for (std::size_t first = 0; first < total; first += kSlice) {
+        const std::size_t count = std::min(kSlice, total - first);
+        out.indices.write(queue, lists.indices.data() + first, count, first);
+        discard_pages(lists.indices.data() + first, count * sizeof(std::int32_t));
+    }
+    lists = NeighbourLists{};
 }
 
 void require_size(const std::string& what, std::size_t actual, std::size_t expected) {

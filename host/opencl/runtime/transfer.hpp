@@ -46,6 +46,12 @@ struct DeviceLists {
 void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
                   const std::string& what, DeviceLists& out);
 
+/// upload_lists for lists the caller is done with: the ids go up in slices and each slice's host
+/// memory is handed back once it is on the device (core/discard_pages.hpp), so the host and the
+/// device copy are never resident in full together; `lists` is left empty.
+void upload_lists_releasing(cl_command_queue queue, NeighbourLists&& lists, std::size_t point_count,
+                            const std::string& what, DeviceLists& out);
+
 /// Throws InputError unless `actual` == `expected` (`what` names the array).
 void require_size(const std::string& what, std::size_t actual, std::size_t expected);
 
