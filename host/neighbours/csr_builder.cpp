@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "core/discard_pages.hpp"
 #include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
 
@@ -46,6 +47,8 @@ NeighbourLists build_rows(std::size_t count,
         std::vector<std::int32_t>& part = chunk_indices[c];
         std::copy(part.begin(), part.end(),
                   lists.indices.begin() + lists.offsets[count * c / chunks]);
+        // Freed chunks of a few megabytes stay in the heap; their pages go back at once.
+        discard_pages(part.data(), part.size() * sizeof(std::int32_t));
         std::vector<std::int32_t>().swap(part);
     });
     return lists;

@@ -38,6 +38,9 @@ class OpenClBackend final : public ComputeBackend {
     void estimate_normals(const std::vector<Eigen::Vector3d>& positions,
                           const NeighbourLists& neighbours,
                           std::vector<Eigen::Vector3d>& normals_out) override;
+    void estimate_normals_consuming(const std::vector<Eigen::Vector3d>& positions,
+                                    NeighbourLists&& neighbours,
+                                    std::vector<Eigen::Vector3d>& normals_out) override;
     void detect_boundary(const std::vector<Eigen::Vector3d>& positions,
                          const std::vector<Eigen::Vector3d>& normals,
                          const NeighbourLists& neighbours, const BoundaryParams& params,
@@ -116,6 +119,9 @@ class OpenClBackend final : public ComputeBackend {
         holder = is_held(input) ? input : nullptr;
     }
     // Runs `kernel` over `count` points and downloads its 3-component output (vectors_out).
+    // The two normal-estimation kernels on the lists in lists_a.
+    void run_normal_estimation(const std::vector<Eigen::Vector3d>& positions,
+                               std::vector<Eigen::Vector3d>& normals_out);
     // detect_boundary; with `release` set, frees *release once the rows are on the device and
     // the device rows after the pass.
     void run_boundary_detection(const std::vector<Eigen::Vector3d>& positions,

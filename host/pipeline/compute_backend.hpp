@@ -94,6 +94,15 @@ class ComputeBackend : public Backend {
                                   const NeighbourLists& neighbours,
                                   std::vector<Eigen::Vector3d>& normals_out) = 0;
 
+    /// estimate_normals() on lists the caller has no further use for (left empty), freed as
+    /// soon as the backend allows (see detect_boundary_consuming).
+    virtual void estimate_normals_consuming(const std::vector<Eigen::Vector3d>& positions,
+                                            NeighbourLists&& neighbours,
+                                            std::vector<Eigen::Vector3d>& normals_out) {
+        estimate_normals(positions, neighbours, normals_out);
+        neighbours = NeighbourLists{};
+    }
+
     /// algorithm.md section 1 + D5: boundary test of each point. `neighbours` row i holds
     /// candidates (excluding i) sorted by distance: N_r(p) plus, when min_neighbours > 0, the 2 *
     /// min_neighbours nearest within max_radius (the host applies that cap). The backend drops |z_i

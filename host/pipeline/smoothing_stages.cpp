@@ -44,9 +44,9 @@ void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& ba
         radius_or_knn_lists(cloud.positions, params.radius, static_cast<std::size_t>(params.k)));
 }
 
-void estimate_normals_with_lists(PointCloud& cloud, Backend& backend, const NeighbourLists& lists) {
+void estimate_normals_with_lists(PointCloud& cloud, Backend& backend, NeighbourLists lists) {
     std::vector<Eigen::Vector3d> normals;
-    passes_of(backend).estimate_normals(cloud.positions, lists, normals);
+    passes_of(backend).estimate_normals_consuming(cloud.positions, std::move(lists), normals);
     cloud.normals = std::move(normals);
 }
 

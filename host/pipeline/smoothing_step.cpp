@@ -204,8 +204,7 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
             // Estimated for every point; the input's usable normals are put back (in the
             // Morton order the cloud is in now).
             const std::vector<Eigen::Vector3d> input = std::move(cloud.normals);
-            estimate_normals_with_lists(cloud, backend, lists.normals);
-            lists.normals = NeighbourLists{};
+            estimate_normals_with_lists(cloud, backend, std::move(lists.normals));
             for (std::size_t i = 0; i < input.size(); ++i) {
                 if (!is_zero_normal(input[i])) cloud.normals[i] = input[i];
             }

@@ -10,8 +10,9 @@
 
 namespace lidar_refine {
 
-/// estimate_normals; `lists` = radius_or_knn_lists(positions, params.radius, params.k).
-void estimate_normals_with_lists(PointCloud& cloud, Backend& backend, const NeighbourLists& lists);
+/// estimate_normals; `lists` = radius_or_knn_lists(positions, params.radius, params.k), taken
+/// over and freed as soon as the backend allows (ComputeBackend::estimate_normals_consuming).
+void estimate_normals_with_lists(PointCloud& cloud, Backend& backend, NeighbourLists lists);
 
 /// compute_roof_blocks; `lists` = radius_lists_with_self(positions, params.radius).
 std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryParams& params,
