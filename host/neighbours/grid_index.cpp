@@ -7,6 +7,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/dense_cells.hpp"
 #include "lidar_refine/error.hpp"
 
 namespace lidar_refine {
@@ -18,9 +19,6 @@ constexpr std::int64_t kReach = 2;
 // kReach cells away even after the rounding of (x - min_x) / cell_size.
 constexpr double kCellWidening = 1.0 + 1e-9;
 constexpr double kMaxCells = 4.0e18;  // keys below 2^62
-// A dense cell table costs 4 bytes a cell: used while it stays within a few cells per point.
-constexpr double kDenseCellsPerPoint = 4.0;
-constexpr double kDenseCellsMinimum = 65536.0;
 
 struct Extent {
     double min_x, min_y, max_x, max_y;
@@ -99,7 +97,7 @@ GridIndex::GridIndex(const std::vector<Eigen::Vector3d>& points, double max_radi
     // input.
     index_of_.resize(n);
     const double cells = static_cast<double>(columns_) * static_cast<double>(rows_);
-    if (cells <= std::max(kDenseCellsMinimum, kDenseCellsPerPoint * static_cast<double>(n))) {
+    if (dense_cell_table_fits(cells, n)) {
         // A counting sort: linear in the points, stable in the index.
         cell_start_.assign(static_cast<std::size_t>(columns_ * rows_) + 1, 0);
         for (const std::int64_t k : key) ++cell_start_[static_cast<std::size_t>(k) + 1];

@@ -54,10 +54,9 @@ void OpenClBackend::run_boundary_detection(const std::vector<Eigen::Vector3d>& p
     cl_command_queue queue = begin_pass(positions);
     workspace_.ints_in.upload(queue, radius_prefix_counts(positions, neighbours, params.radius));
     if (release != nullptr) {
-        // The host's rows go as they reach the device; the slot mirrors no host object.
-        holders_.lists_a = nullptr;
-        upload_lists_releasing(queue, std::move(*release), n, "detect_boundary: neighbour lists",
-                               workspace_.lists_a);
+        // The host's rows go as they reach the device.
+        upload_rows_releasing(queue, std::move(*release), n, "detect_boundary: neighbour lists",
+                              workspace_.lists_a, holders_.lists_a);
     } else {
         upload_rows(queue, neighbours, n, "detect_boundary: neighbour lists", workspace_.lists_a,
                     holders_.lists_a);

@@ -19,10 +19,9 @@ void OpenClBackend::estimate_normals_consuming(const std::vector<Eigen::Vector3d
                                                NeighbourLists&& neighbours,
                                                std::vector<Eigen::Vector3d>& normals_out) {
     cl_command_queue queue = begin_pass(positions);
-    // The host's rows go as they reach the device; the slot mirrors no host object.
-    holders_.lists_a = nullptr;
-    upload_lists_releasing(queue, std::move(neighbours), positions.size(),
-                           "normals: neighbour lists", workspace_.lists_a);
+    // The host's rows go as they reach the device.
+    upload_rows_releasing(queue, std::move(neighbours), positions.size(),
+                          "normals: neighbour lists", workspace_.lists_a, holders_.lists_a);
     run_normal_estimation(positions, normals_out);
     // Nothing after reads these rows: their capacity is not kept for the next stage's.
     workspace_.lists_a.release();

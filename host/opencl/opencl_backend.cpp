@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
@@ -73,6 +74,13 @@ void OpenClBackend::upload_rows(cl_command_queue queue, const NeighbourLists& li
                                 std::size_t count, const std::string& what, DeviceLists& slot,
                                 const void*& holder) {
     upload_unless_resident(&lists, holder, [&] { upload_lists(queue, lists, count, what, slot); });
+}
+
+void OpenClBackend::upload_rows_releasing(cl_command_queue queue, NeighbourLists&& lists,
+                                          std::size_t count, const std::string& what,
+                                          DeviceLists& slot, const void*& holder) {
+    holder = nullptr;
+    upload_lists_releasing(queue, std::move(lists), count, what, slot);
 }
 
 void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,

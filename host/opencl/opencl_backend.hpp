@@ -108,6 +108,9 @@ class OpenClBackend final : public ComputeBackend {
                       PointField& field, const void*& holder);
     void upload_rows(cl_command_queue queue, const NeighbourLists& lists, std::size_t count,
                      const std::string& what, DeviceLists& slot, const void*& holder);
+    // upload_lists_releasing into `slot`, which then mirrors no host object (`holder` cleared).
+    void upload_rows_releasing(cl_command_queue queue, NeighbourLists&& lists, std::size_t count,
+                               const std::string& what, DeviceLists& slot, const void*& holder);
     bool is_held(const void* input) const;
     // Runs `upload` unless the slot `holder` tracks already holds `input` (only held inputs are
     // ever recorded, so an input that is not held is always uploaded).

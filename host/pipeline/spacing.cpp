@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/constants.hpp"
+#include "core/dense_cells.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
@@ -94,10 +95,8 @@ Occupancy occupancy(const std::vector<Eigen::Vector3d>& points, const Eigen::Vec
         columns = std::max(columns, cx + 1);
         rows = std::max(rows, cy + 1);
     }
-    constexpr double kDenseCellsPerPoint = 4.0;
-    constexpr double kDenseCellsMinimum = 65536.0;
-    if (static_cast<double>(columns + 2) * static_cast<double>(rows + 2) <=
-        std::max(kDenseCellsMinimum, kDenseCellsPerPoint * static_cast<double>(points.size()))) {
+    if (dense_cell_table_fits(static_cast<double>(columns + 2) * static_cast<double>(rows + 2),
+                              points.size())) {
         return occupancy_dense(keys, columns, rows, cell);
     }
     std::sort(keys.begin(), keys.end());
