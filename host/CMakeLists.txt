@@ -104,9 +104,10 @@ lidar_refine_set_warnings(lidar_refine_synth)
 
 # The command line: its commands as a library (the tests reach the class selection), and main.
 add_library(lidar_refine_cli STATIC
-    cli/arguments.cpp cli/class_selection.cpp cli/command_convert.cpp cli/command_info.cpp
+    cli/arguments.cpp cli/batch_options.cpp cli/batch_outcome.cpp cli/batch_plan.cpp
+    cli/batch_progress.cpp cli/batch_run.cpp cli/class_selection.cpp cli/command_convert.cpp cli/command_info.cpp
     cli/command_bench.cpp cli/command_refine.cpp cli/command_synth.cpp cli/json_writer.cpp cli/refine_options.cpp
-    cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp)
+    cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp)
 target_include_directories(lidar_refine_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth)
 lidar_refine_set_warnings(lidar_refine_cli)

@@ -64,6 +64,7 @@ foreach(name IN ITEMS boundary_detection boundary_position_smoothing boundary_up
     lidar_refine_test(reference/${name}_test)
 endforeach()
 lidar_refine_test(cli/cli_test)
+lidar_refine_test(cli/batch_cli_test)
 if(LIDAR_REFINE_WITH_OPENCL)
     lidar_refine_test(opencl/opencl_infrastructure_test)
     lidar_refine_test(opencl/opencl_equivalence_test LABELS equivalence)

@@ -1,5 +1,6 @@
 // `lidar-refine refine INPUT OUTPUT [options]`: reads, selects the points to refine by class,
-// runs the chosen steps on the chosen backend, merges the result back and writes it atomically.
+// runs the chosen steps on the chosen backend, merges the result back and writes it atomically;
+// with --output-dir, the same for many files (batch_run.hpp).
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,8 +10,11 @@
 #include <string>
 
 #include "cli/arguments.hpp"
+#include "cli/batch_options.hpp"
+#include "cli/batch_plan.hpp"
+#include "cli/batch_run.hpp"
 #include "cli/commands.hpp"
-#include "cli/refine_job.hpp"
+#include "cli/refine_file.hpp"
 #include "lidar_refine/io.hpp"
 
 namespace lidar_refine::cli {
@@ -42,47 +46,46 @@ ProgressSink make_progress(bool quiet) {
 
 int run_refine(const std::vector<std::string>& args) {
     RefineCommandOptions options;
-    const auto table = refine_option_table(options);
+    BatchOptions batch;
+    auto table = refine_option_table(options);
+    const auto batch_table = batch_option_table(batch);
     const bool markdown = std::find(args.begin(), args.end(), "--help-markdown") != args.end();
     if (markdown || has_help_flag(args)) {
         if (markdown) {
             std::printf("%s", format_option_markdown(table).c_str());
         } else {
-            std::printf("usage: lidar-refine refine INPUT OUTPUT [options]\n\noptions:\n%s",
-                        format_option_help(table).c_str());
+            std::printf(
+                "usage: lidar-refine refine INPUT OUTPUT [options]\n"
+                "       lidar-refine refine INPUT... --output-dir DIR [options]\n"
+                "\noptions:\n%s\nbatch options (INPUT: files or folders):\n%s",
+                format_option_help(table).c_str(), format_option_help(batch_table).c_str());
         }
         return 0;
     }
+    table.insert(table.end(), batch_table.begin(), batch_table.end());
     const auto positional = parse_arguments(args, table, "refine");
+    const CheckedRefineOptions checked = check_refine_options(options);
+    if (batch.is_batch()) {
+        const std::vector<BatchFile> files = plan_batch(positional, batch);
+        if (!options.report_path.empty()) check_output_writable(options.report_path);
+        return run_refine_batch(files, options, checked, batch);
+    }
     if (positional.size() != 2) {
         throw UsageError("refine: expected INPUT OUTPUT, got " + std::to_string(positional.size()) +
-                         " arguments");
+                         " arguments (several inputs need --output-dir)");
     }
-    const CheckedRefineOptions checked = check_refine_options(options);
+    if (!batch.input_lists.empty() || batch.skip_existing || !batch.suffix.empty() ||
+        !batch.output_format.empty() || batch.jobs != 1) {
+        throw UsageError(
+            "refine: --input-list, --skip-existing, --suffix, --output-format and "
+            "--jobs belong to a batch (--output-dir)");
+    }
     // Fail on an output that cannot be written (unknown format, a folder, no permission) before
     // spending minutes on the input; the report too.
     check_point_cloud_output(positional[1]);
     if (!options.report_path.empty()) check_output_writable(options.report_path);
-
-    const auto start = std::chrono::steady_clock::now();
-    const PointCloud input = read_point_cloud(positional[0]);
-    validate_point_cloud(input, positional[0]);
-    require_plausible_extent(input, positional[0]);
-    const double read_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    RefineRun run;
-    run.input_path = positional[0];
-    run.output_path = positional[1];
-    run.read_seconds = read_seconds;
-    const PointCloud output =
-        refine_selected_points(input, options, checked, make_progress(options.quiet), run);
-    WriteOptions write;
-    write.ply_binary = !options.ply_ascii;
-    write.las_upgrade_to_1_4 = options.las_1_4;
-    const auto write_start = std::chrono::steady_clock::now();
-    write_point_cloud(positional[1], output, write);
-    run.write_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
+    const RefineRun run =
+        refine_file(positional[0], positional[1], options, checked, make_progress(options.quiet));
     if (!options.report_path.empty()) write_refine_report(options.report_path, run);
     if (!options.quiet) print_refine_summary(run);
     return 0;

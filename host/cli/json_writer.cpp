@@ -100,4 +100,16 @@ JsonWriter& JsonWriter::field(const std::string& name, const std::string& value)
     return *this;
 }
 
+JsonWriter& JsonWriter::raw(const std::string& name, const std::string& json) {
+    key(name);
+    const std::string indent(static_cast<std::size_t>(2 * depth_), ' ');
+    std::size_t end = json.size();
+    while (end > 0 && json[end - 1] == '\n') --end;
+    for (std::size_t i = 0; i < end; ++i) {
+        text_ += json[i];
+        if (json[i] == '\n') text_ += indent;
+    }
+    return *this;
+}
+
 }  // namespace lidar_refine::cli

@@ -25,6 +25,8 @@ class JsonWriter {
     JsonWriter& field(const std::string& key, const char* value) {
         return field(key, std::string(value));
     }
+    /// A value that is JSON already (another writer's text), indented to this depth.
+    JsonWriter& raw(const std::string& key, const std::string& json);
     const std::string& text() const { return text_; }
 
   private:

@@ -10,13 +10,31 @@
 
 namespace lidar_refine {
 
-std::size_t host_thread_count() {
+namespace {
+
+// 0 = no limit on this thread.
+thread_local std::size_t thread_limit = 0;
+
+std::size_t configured_thread_count() {
     if (const char* env = std::getenv("LIDAR_REFINE_THREADS")) {
         const long value = std::strtol(env, nullptr, 10);
         if (value > 0) return static_cast<std::size_t>(value);
     }
     return std::max(1u, std::thread::hardware_concurrency());
 }
+
+}  // namespace
+
+std::size_t host_thread_count() {
+    const std::size_t configured = configured_thread_count();
+    return thread_limit == 0 ? configured : std::min(configured, thread_limit);
+}
+
+ScopedHostThreadLimit::ScopedHostThreadLimit(std::size_t threads) : previous_(thread_limit) {
+    thread_limit = std::max<std::size_t>(1, threads);
+}
+
+ScopedHostThreadLimit::~ScopedHostThreadLimit() { thread_limit = previous_; }
 
 void parallel_for_chunks(std::size_t count,
                          const std::function<void(std::size_t, std::size_t)>& body) {

@@ -7,8 +7,24 @@
 
 namespace lidar_refine {
 
-/// Number of worker threads host loops use: LIDAR_REFINE_THREADS if set, else all cores.
+/// Number of worker threads host loops use: LIDAR_REFINE_THREADS if set, else all cores; at
+/// most the calling thread's ScopedHostThreadLimit while one is alive.
 std::size_t host_thread_count();
+
+/// Caps host_thread_count() for the loops the constructing thread starts, until destroyed: a
+/// batch running several files at once gives each its share of the cores instead of letting
+/// every file start a thread per core. Results never depend on the thread count. Scopes nest;
+/// the innermost wins. Not shared with other threads (thread_local).
+class ScopedHostThreadLimit {
+  public:
+    explicit ScopedHostThreadLimit(std::size_t threads);
+    ~ScopedHostThreadLimit();
+    ScopedHostThreadLimit(const ScopedHostThreadLimit&) = delete;
+    ScopedHostThreadLimit& operator=(const ScopedHostThreadLimit&) = delete;
+
+  private:
+    std::size_t previous_;
+};
 
 /// Runs `body(begin, end)` over [0, count) split into contiguous chunks on host_thread_count()
 /// threads. Deterministic as long as `body` writes only to its own range. Exceptions thrown by

@@ -97,6 +97,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args or args[0] not in ("refine", "info", "convert"):
         return _core.run_command_line(args)
+    # A batch (--output-dir) runs as the C++ command line does: its LAZ files fail one by one,
+    # each naming the single-file route.
+    if any(arg == "--output-dir" or arg.startswith("--output-dir=") for arg in args):
+        return _core.run_command_line(args)
     takes = _flags_with_values() if args[0] == "refine" else {}
     positions = _positions(args[1:], takes)
     laz_inputs = [p for p in positions[:1] if is_laz(args[1 + p])]

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace lidar_refine {
@@ -76,6 +77,26 @@ TEST(ParallelForTasks, ZeroTasksRunNothing) {
     bool ran = false;
     parallel_for_tasks(0, [&](std::size_t) { ran = true; });
     EXPECT_FALSE(ran);
+}
+
+TEST(ScopedHostThreadLimit, CapsThisThreadOnlyAndRestoresOnExit) {
+    ScopedThreads four("4");
+    EXPECT_EQ(host_thread_count(), 4u);
+    {
+        ScopedHostThreadLimit two(2);
+        EXPECT_EQ(host_thread_count(), 2u);
+        {
+            ScopedHostThreadLimit eight(8);  // a limit never raises the configured count
+            EXPECT_EQ(host_thread_count(), 4u);
+        }
+        EXPECT_EQ(host_thread_count(), 2u);
+        std::size_t other_thread_sees = 0;
+        std::thread([&] { other_thread_sees = host_thread_count(); }).join();
+        EXPECT_EQ(other_thread_sees, 4u);
+        ScopedHostThreadLimit zero(0);  // at least one thread
+        EXPECT_EQ(host_thread_count(), 1u);
+    }
+    EXPECT_EQ(host_thread_count(), 4u);
 }
 
 }  // namespace

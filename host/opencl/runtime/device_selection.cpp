@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <mutex>
 #include <sstream>
 #include <string>
 
@@ -115,6 +116,10 @@ Selector effective_selector(const OpenClOptions& options) {
 }  // namespace
 
 std::vector<DeviceEntry> enumerate_devices() {
+    // PoCL 3.1 initialises its platform on the first query without a lock: two threads asking at
+    // once (a batch's --jobs, each starting a backend) crash inside libpocl. One at a time.
+    static std::mutex enumeration_mutex;
+    const std::lock_guard<std::mutex> lock(enumeration_mutex);
     std::vector<DeviceEntry> entries;
     for (cl_platform_id platform : platforms()) {
         const std::string platform_name = platform_string(platform, CL_PLATFORM_NAME);
