@@ -53,11 +53,8 @@ BatchOutcome refine_one(const BatchFile& file, const RefineCommandOptions& optio
 
 int run_refine_batch(const std::vector<BatchFile>& files, const RefineCommandOptions& options,
                      const CheckedRefineOptions& checked, const BatchOptions& batch) {
-    // --backend opencl with no device would fail every file the same way: fail once, before
-    // any. The backend also keeps the device's context (and its built kernels) open for the
-    // whole batch, whatever the files' own backends come and go.
-    std::unique_ptr<Backend> warm_device;
-    if (options.backend == "opencl") warm_device = make_backend(options, 0);
+    // Opened before any file: --backend opencl with no device fails once, not once a file.
+    const std::unique_ptr<Backend> device = open_device_for_many_clouds(options);
 
     const auto start = std::chrono::steady_clock::now();
     std::vector<BatchOutcome> outcomes(files.size());

@@ -49,6 +49,17 @@ std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options,
     throw UsageError("--backend: '" + options.backend + "' is not one of auto, serial, opencl");
 }
 
+std::unique_ptr<Backend> open_device_for_many_clouds(const RefineCommandOptions& options) {
+    const OpenClOptions cl = opencl_options(options);
+    if (options.backend == "opencl") return make_opencl_backend(cl);
+    if (options.backend != "auto") return nullptr;
+    try {
+        return make_opencl_backend(cl);
+    } catch (const Error&) {
+        return nullptr;  // each cloud's own auto backend says why, as for one cloud
+    }
+}
+
 CheckedRefineOptions check_refine_options(const RefineCommandOptions& options) {
     CheckedRefineOptions checked;
     checked.steps = parse_steps(options.steps);

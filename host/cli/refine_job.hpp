@@ -35,6 +35,12 @@ RefineSteps parse_steps(const std::string& text);
 /// by size on a CPU device: make_auto_backend in lidar_refine/opencl.hpp).
 std::unique_ptr<Backend> make_backend(const RefineCommandOptions& options, std::size_t point_count);
 
+/// The device backend a run of many clouds keeps open, so that one context and its built
+/// kernels serve them all (a backend's context lives as long as some backend uses it): for
+/// `opencl` the device's backend (throws NoDeviceError when there is none, before any work),
+/// for `auto` the same when a device is selectable and nullptr otherwise, nullptr for `serial`.
+std::unique_ptr<Backend> open_device_for_many_clouds(const RefineCommandOptions& options);
+
 /// Refines the points of `input` that `checked` selects and returns the whole cloud with them
 /// merged back (inserted points after the originals). An empty `input` is an InputError naming
 /// run.input_path (a 0-point file is valid, but there is nothing to refine). Fills
