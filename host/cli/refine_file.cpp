@@ -1,6 +1,7 @@
 #include "cli/refine_file.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "lidar_refine/io.hpp"
 
@@ -17,14 +18,15 @@ RefineRun refine_file(const std::string& input_path, const std::string& output_p
                       const RefineCommandOptions& options, const CheckedRefineOptions& checked,
                       const ProgressSink& progress) {
     const auto start = std::chrono::steady_clock::now();
-    const PointCloud input = read_point_cloud(input_path);
+    PointCloud input = read_point_cloud(input_path);
     validate_point_cloud(input, input_path);
     require_plausible_extent(input, input_path);
     RefineRun run;
     run.input_path = input_path;
     run.output_path = output_path;
     run.read_seconds = seconds_since(start);
-    const PointCloud output = refine_selected_points(input, options, checked, progress, run);
+    const PointCloud output =
+        refine_selected_points(std::move(input), options, checked, progress, run);
     WriteOptions write;
     write.ply_binary = !options.ply_ascii;
     write.las_upgrade_to_1_4 = options.las_1_4;

@@ -69,21 +69,73 @@ CheckedRefineOptions check_refine_options(const RefineCommandOptions& options) {
     return checked;
 }
 
-PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
-                                  const CheckedRefineOptions& checked, const ProgressSink& progress,
-                                  RefineRun& run) {
-    if (input.empty()) {
-        throw InputError(run.input_path + ": the cloud has no points; there is nothing to refine");
-    }
-    const auto selected = select_points_by_class(input, checked.classes, checked.classes_given);
-    PointCloud work = select_points(input, selected);
+namespace {
+
+void refine_work(PointCloud& work, const RefineCommandOptions& options,
+                 const CheckedRefineOptions& checked, const ProgressSink& progress,
+                 RefineRun& run) {
     auto backend = make_backend(options, work.size());
     run.auto_chose_reference =
         options.backend == "auto" && auto_prefers_reference(opencl_options(options), work.size());
+    run.refine = refine_point_cloud(work, options.params, *backend, checked.steps, progress);
+}
+
+void require_points(const PointCloud& input, const RefineRun& run) {
+    if (input.empty()) {
+        throw InputError(run.input_path + ": the cloud has no points; there is nothing to refine");
+    }
+}
+
+// What merge_refined(input, every index, refined) gives, without the input: refine_point_cloud
+// sets normals, labels and roof blocks of every point, so the merge keeps refined's arrays but
+// the roof blocks and expresses the positions in the input's frame (the same additions).
+PointCloud as_merged_whole(PointCloud refined, const Eigen::Vector3d& input_origin) {
+    if (!refined.has_normals() || !refined.has_labels()) {
+        throw InputError("refine: the refined cloud lacks normals or labels");
+    }
+    const Eigen::Vector3d shift = refined.origin - input_origin;
+    for (auto& position : refined.positions) position = position + shift;
+    refined.origin = input_origin;
+    refined.roof_blocks.clear();
+    refined.roof_blocks.shrink_to_fit();
+    return refined;
+}
+
+}  // namespace
+
+PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
+                                  const CheckedRefineOptions& checked, const ProgressSink& progress,
+                                  RefineRun& run) {
+    require_points(input, run);
+    const auto selected = select_points_by_class(input, checked.classes, checked.classes_given);
+    PointCloud work = select_points(input, selected);
     run.input_points = input.size();
     run.selected_points = selected.size();
-    run.refine = refine_point_cloud(work, options.params, *backend, checked.steps, progress);
+    refine_work(work, options, checked, progress, run);
     PointCloud output = merge_refined(input, selected, work);
+    run.output_points = output.size();
+    return output;
+}
+
+PointCloud refine_selected_points(PointCloud&& input, const RefineCommandOptions& options,
+                                  const CheckedRefineOptions& checked, const ProgressSink& progress,
+                                  RefineRun& run) {
+    require_points(input, run);
+    std::vector<std::uint32_t> selected =
+        select_points_by_class(input, checked.classes, checked.classes_given);
+    if (selected.size() != input.size()) {
+        return refine_selected_points(static_cast<const PointCloud&>(input), options, checked,
+                                      progress, run);
+    }
+    // Every point selected (in order: the selection is sorted and has no repeats): the input
+    // itself is refined, so the cloud is held once, not as input and working copy.
+    selected = {};
+    run.input_points = input.size();
+    run.selected_points = input.size();
+    const Eigen::Vector3d origin = input.origin;
+    PointCloud work = std::move(input);
+    refine_work(work, options, checked, progress, run);
+    PointCloud output = as_merged_whole(std::move(work), origin);
     run.output_points = output.size();
     return output;
 }

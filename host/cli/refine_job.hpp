@@ -49,4 +49,10 @@ PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOp
                                   const CheckedRefineOptions& checked, const ProgressSink& progress,
                                   RefineRun& run);
 
+/// The same for an input the caller gives up: when every point is selected it is refined in
+/// place of a copy (the output is the same, byte for byte, as the overload above gives).
+PointCloud refine_selected_points(PointCloud&& input, const RefineCommandOptions& options,
+                                  const CheckedRefineOptions& checked, const ProgressSink& progress,
+                                  RefineRun& run);
+
 }  // namespace lidar_refine::cli

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli/refine_job.hpp"
 #include "lidar_refine/io.hpp"
 #include "support/cli_runner.hpp"
 #include "support/las_fixtures.hpp"
@@ -428,6 +429,32 @@ TEST(CliBench, TimesEveryStageOnEachBackend) {
     EXPECT_EQ(testing::run_cli("bench --bogus").exit_code, 2);
     EXPECT_EQ(testing::run_cli("bench --points 3000 --steps nope").exit_code, 2);
     EXPECT_EQ(testing::run_cli("bench extra").exit_code, 2);
+}
+
+TEST(CliRefineJob, RefiningTheInputInPlaceGivesTheMergedCopysPoints) {
+    TempDir dir("cli_refine_in_place");
+    ASSERT_EQ(run_cli("synth gable " + dir.file("g.ply") + " --seed 5 --quiet").exit_code, 0);
+    const PointCloud input = read_point_cloud(dir.file("g.ply"));
+    cli::RefineCommandOptions options;
+    options.backend = "serial";
+    const cli::CheckedRefineOptions checked = cli::check_refine_options(options);
+    cli::RefineRun copied_run;
+    const PointCloud copied = cli::refine_selected_points(input, options, checked, {}, copied_run);
+    cli::RefineRun in_place_run;
+    PointCloud given_up = input;
+    const PointCloud in_place =
+        cli::refine_selected_points(std::move(given_up), options, checked, {}, in_place_run);
+    ASSERT_GT(copied.size(), input.size());  // points were inserted
+    EXPECT_EQ(in_place.original_count, copied.original_count);
+    EXPECT_TRUE(in_place.origin == copied.origin);
+    EXPECT_TRUE(in_place.positions == copied.positions);
+    EXPECT_TRUE(in_place.normals == copied.normals);
+    EXPECT_TRUE(in_place.labels == copied.labels);
+    EXPECT_TRUE(in_place.roof_blocks == copied.roof_blocks);
+    EXPECT_TRUE(in_place.classification == copied.classification);
+    EXPECT_TRUE(in_place.source_index == copied.source_index);
+    EXPECT_EQ(in_place_run.output_points, copied_run.output_points);
+    EXPECT_EQ(in_place_run.selected_points, input.size());
 }
 
 }  // namespace
