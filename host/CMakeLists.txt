@@ -6,7 +6,8 @@ set(core_sources
     core/discard_pages.cpp core/log.cpp core/morton_order.cpp core/parallel.cpp core/params.cpp
     core/point_cloud.cpp core/validation.cpp)
 set(neighbours_sources
-    neighbours/csr_builder.cpp neighbours/grid_index.cpp neighbours/neighbours.cpp
+    neighbours/csr_builder.cpp neighbours/grid_index.cpp neighbours/insertable_grid.cpp
+    neighbours/neighbours.cpp
     neighbours/shared_lists.cpp
     neighbours/stage_lists.cpp)
 set(pipeline_sources

@@ -50,7 +50,7 @@ function(lidar_refine_test path)
                          PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(name IN ITEMS discard_pages grid_index memory_estimate metrics morton_order neighbours parallel
+foreach(name IN ITEMS discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
                       point_cloud progress_meter shared_lists synth synth_truth)
     lidar_refine_test(unit/${name}_test)
 endforeach()

@@ -100,7 +100,7 @@ bool LineGapFiller::try_end_points(std::size_t b, const Eigen::Vector3d& centre,
 PassCounts ReferenceBackend::upsample_boundary(PointCloud& cloud,
                                                std::vector<Eigen::Vector3d>& directions,
                                                const GapFillRule& params) {
-    InsertionState state(cloud, directions);
+    InsertionState state(cloud, directions, params.radius_max);
     PassCounts counts;
     LineGapFiller filler(state, params);
     // As in the interior pass, inserted boundary points are visited as they are appended.

@@ -125,7 +125,7 @@ FeatureCounts ReferenceBackend::enhance_features(PointCloud& cloud,
                                                  const GapFillRule& interior,
                                                  const GapFillRule& boundary) {
     const auto detect_start = Clock::now();
-    InsertionState state(cloud, directions);
+    InsertionState state(cloud, directions, interior.radius_max);
     FeatureCounts counts;
     FeatureDetector surface_test(state, detect_radius, sigma_g, interior.theta_c);
     FeatureDetector line_test(state, detect_radius, sigma_g, boundary.theta_c);

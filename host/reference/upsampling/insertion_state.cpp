@@ -2,6 +2,8 @@
 
 #include "reference/upsampling/insertion_state.hpp"
 
+#include <algorithm>
+
 #include "lidar_refine/error.hpp"
 
 namespace lidar_refine::reference {
@@ -30,13 +32,15 @@ std::vector<Eigen::Vector3d> boundary_positions(const PointCloud& cloud,
 
 }  // namespace
 
-InsertionState::InsertionState(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions)
+InsertionState::InsertionState(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
+                               double query_radius)
     : cloud_(cloud),
       directions_(directions),
-      all_(cloud.positions, SearchSpace::k3d),
+      all_(cloud.positions, {}, query_radius),
       originals_(original_positions(cloud), SearchSpace::k3d),
-      boundary_(boundary_positions(cloud, boundary_ids_), SearchSpace::k3d) {
+      boundary_(boundary_positions(cloud, boundary_ids_), boundary_ids_, query_radius) {
     directions_.resize(cloud.size(), Eigen::Vector3d::Zero());
+    boundary_ids_ = {};  // boundary_ reports them now
 }
 
 void InsertionState::neighbours(const Eigen::Vector3d& centre, double radius,
@@ -46,20 +50,17 @@ void InsertionState::neighbours(const Eigen::Vector3d& centre, double radius,
 
 bool InsertionState::has_point_within(const Eigen::Vector3d& centre, double radius) const {
     if (!(radius > 0.0)) return false;
-    all_.radius_search(centre, radius, scratch_);
-    return !scratch_.empty();
+    return all_.any_within(centre, radius);
 }
 
 void InsertionState::boundary_neighbours(const Eigen::Vector3d& centre, double radius,
                                          std::int32_t block, std::vector<Neighbour>& out) const {
-    boundary_.radius_search(centre, radius, scratch_);
-    out.clear();
-    // boundary_ids_ grows with the cloud index, so (distance, index) order is kept.
-    for (const Neighbour& nb : scratch_) {
-        const std::uint32_t id = boundary_ids_[nb.index];
-        if (cloud_.roof_blocks.empty() || cloud_.roof_blocks[id] == block)
-            out.push_back({id, nb.distance_sq});
-    }
+    boundary_.radius_search(centre, radius, out);
+    if (cloud_.roof_blocks.empty()) return;
+    out.erase(
+        std::remove_if(out.begin(), out.end(),
+                       [&](const Neighbour& nb) { return cloud_.roof_blocks[nb.index] != block; }),
+        out.end());
 }
 
 std::size_t InsertionState::insert(const Eigen::Vector3d& position, const Eigen::Vector3d& normal,
@@ -70,11 +71,9 @@ std::size_t InsertionState::insert(const Eigen::Vector3d& position, const Eigen:
     append_inserted_point(cloud_, position, normal, label, nearest);
     if (block >= 0 && !cloud_.roof_blocks.empty()) cloud_.roof_blocks.back() = block;
     directions_.push_back(direction);
-    const std::size_t index = all_.add_point(position);
-    if (on_boundary) {
-        boundary_.add_point(position);
-        boundary_ids_.push_back(static_cast<std::uint32_t>(index));
-    }
+    const auto index = static_cast<std::uint32_t>(cloud_.size() - 1);
+    all_.insert(position, index);
+    if (on_boundary) boundary_.insert(position, index);
     return index;
 }
 

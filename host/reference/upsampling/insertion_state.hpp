@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lidar_refine/point_cloud.hpp"
+#include "neighbours/insertable_grid.hpp"
 #include "neighbours/neighbours.hpp"
 
 namespace lidar_refine::reference {
@@ -16,7 +17,10 @@ class InsertionState {
   public:
     /// `directions` holds one unit boundary direction per point ((0,0,0) for interior points);
     /// entries missing at the end are taken as (0,0,0). Both must outlive the state.
-    InsertionState(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions);
+    /// `query_radius` (metres, > 0) is the radius the pass asks most often (gamma_max): it
+    /// sizes the search grids' cells and never changes an answer.
+    InsertionState(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
+                   double query_radius);
 
     const PointCloud& cloud() const { return cloud_; }
     const std::vector<Eigen::Vector3d>& positions() const { return cloud_.positions; }
@@ -47,11 +51,11 @@ class InsertionState {
   private:
     PointCloud& cloud_;
     std::vector<Eigen::Vector3d>& directions_;
-    PointIndex all_;
-    PointIndex originals_;
-    std::vector<std::uint32_t> boundary_ids_;  // boundary_ index -> cloud index; before boundary_,
-                                               // whose initialiser fills it
-    PointIndex boundary_;
+    InsertableGrid all_;
+    PointIndex originals_;  // the k-d tree's nearest-point query, once an insertion
+    std::vector<std::uint32_t> boundary_ids_;  // cloud indices of the boundary points: declared
+                                               // before boundary_, whose initialiser fills it
+    InsertableGrid boundary_;
     mutable std::vector<Neighbour> scratch_;
 };
 

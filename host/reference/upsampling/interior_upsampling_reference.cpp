@@ -104,7 +104,7 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
 
 PassCounts ReferenceBackend::upsample_interior(PointCloud& cloud, const GapFillRule& params) {
     std::vector<Eigen::Vector3d> no_directions;
-    InsertionState state(cloud, no_directions);
+    InsertionState state(cloud, no_directions, params.radius_max);
     PassCounts counts;
     SurfaceGapFiller filler(state, params);
     // Inserted points are interior points too (paper: "added ... as an interior point"), so
