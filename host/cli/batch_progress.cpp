@@ -84,7 +84,8 @@ void BatchProgress::file_done(std::size_t index, const BatchOutcome& outcome) {
     // a rate taken between two ends would make it grow while a large file runs.
     estimate_time_ = std::chrono::steady_clock::now();
     if (bytes_done_ > 0) {
-        estimate_seconds_ = seconds_since(start_) * static_cast<double>(bytes_total_ - bytes_done_) /
+        estimate_seconds_ = seconds_since(start_) *
+                            static_cast<double>(bytes_total_ - bytes_done_) /
                             static_cast<double>(bytes_done_);
     }
     if (terminal_) std::fprintf(stderr, "\r\033[K");
