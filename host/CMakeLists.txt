@@ -107,7 +107,9 @@ lidar_refine_set_warnings(lidar_refine_synth)
 add_library(lidar_refine_cli STATIC
     cli/arguments.cpp cli/batch_options.cpp cli/batch_outcome.cpp cli/batch_plan.cpp
     cli/batch_progress.cpp cli/batch_run.cpp cli/class_selection.cpp cli/command_convert.cpp cli/command_info.cpp
-    cli/command_bench.cpp cli/command_refine.cpp cli/command_synth.cpp cli/json_writer.cpp cli/refine_options.cpp
+    cli/command_bench.cpp cli/command_refine.cpp cli/command_synth.cpp cli/command_validate.cpp
+    cli/equivalence_rules.cpp cli/json_writer.cpp cli/refine_options.cpp cli/stage_comparison.cpp
+    cli/stage_validation.cpp cli/validation_report.cpp
     cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp)
 target_include_directories(lidar_refine_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth)

@@ -65,10 +65,12 @@ foreach(name IN ITEMS boundary_detection boundary_position_smoothing boundary_up
 endforeach()
 lidar_refine_test(cli/cli_test)
 lidar_refine_test(cli/batch_cli_test)
+lidar_refine_test(cli/validate_cli_test)
 if(LIDAR_REFINE_WITH_OPENCL)
     lidar_refine_test(opencl/opencl_infrastructure_test)
     lidar_refine_test(opencl/opencl_equivalence_test LABELS equivalence)
     lidar_refine_test(opencl/opencl_determinism_test)
+    lidar_refine_test(opencl/validate_test)
 endif()
 
 # The fuzz targets' kept inputs (tests/fuzz/regressions/), outside libFuzzer.

@@ -15,9 +15,10 @@
 //   (n_z >= 0) is a decision on a value within rounding of its threshold. The normal estimation
 //   also decides: each point takes the best fitting plane among its own and its neighbours'
 //   (lowest residual + squared distance). Where a rival plane with a different normal scores
-//   within 1e-5 s^2 of the winner (float32 scores carry about 1e-7 s^2; exact ties are common
+//   within 1e-6 s^2 of the winner (float32 scores carry about 1e-7 s^2; exact ties are common
 //   on the symmetric ridges of the synthetic roofs), the choice is a tie and the point is
-//   excluded by rule; the test computes that statistic itself in double.
+//   excluded by rule; that statistic is computed apart from both backends, in double
+//   (cli/equivalence_rules.hpp, which `lidar-refine validate` applies too).
 // - Boundary labels identical, except points whose decision statistic lies within 1e-4 of its
 //   threshold as the reference reports it (BoundaryDetection): largest gap within 1e-4 rad of
 //   theta_c, or centroid offset within 1e-4 of its threshold when that test is on. The float
@@ -37,10 +38,12 @@
 #include <random>
 #include <sstream>
 
+#include "cli/equivalence_rules.hpp"
 #include "kernels/shared_types.h"
 #include "lidar_refine/refine.hpp"
 #include "neighbours/stage_lists.hpp"
 #include "pipeline/compute_backend.hpp"
+#include "pipeline/equivalence_tolerances.hpp"
 #include "support/opencl_fixtures.hpp"
 #include "synth/synth.hpp"
 
@@ -49,10 +52,12 @@ namespace {
 
 using testing::NamedCloud;
 
-constexpr double kPositionTolerance = 1e-4;  // times the spacing s
-constexpr double kAngleToleranceDeg = 0.05;
-constexpr double kDecisionBand = 1e-4;    // radians (gap), or dimensionless (centroid)
-constexpr double kPlaneScoreBand = 1e-6;  // times s^2: plane choice of the normals
+// The numbers live in pipeline/equivalence_tolerances.hpp, shared with `lidar-refine validate`.
+using equivalence::kAngleToleranceDeg;
+using equivalence::kDecisionBand;
+using equivalence::kHorizontalNormalZ;
+using equivalence::kPlaneScoreBand;
+using equivalence::kPositionTolerance;
 
 // Largest deviation of one stage and how many points exceed the tolerance.
 struct Deviation {
@@ -96,10 +101,10 @@ Deviation compare_normals(const std::vector<Eigen::Vector3d>& reference,
             ++d.excluded;
             continue;
         }
-        const bool ambiguous = std::abs(reference[i].z()) < 1e-4;
+        const bool ambiguous = std::abs(reference[i].z()) < kHorizontalNormalZ;
         d.add(i,
-              ambiguous ? testing::line_angle_deg(reference[i], opencl[i])
-                        : testing::angle_deg(reference[i], opencl[i]),
+              ambiguous ? cli::line_angle_between_deg(reference[i], opencl[i])
+                        : cli::angle_between_deg(reference[i], opencl[i]),
               kAngleToleranceDeg);
     }
     return d;
@@ -111,7 +116,7 @@ Deviation compare_lines(const std::vector<Eigen::Vector3d>& reference,
     EXPECT_EQ(reference.size(), opencl.size());
     for (std::size_t i = 0; i < std::min(reference.size(), opencl.size()); ++i) {
         const bool both_zero = reference[i].isZero(0.0) && opencl[i].isZero(0.0);
-        d.add(i, both_zero ? 0.0 : testing::line_angle_deg(reference[i], opencl[i]),
+        d.add(i, both_zero ? 0.0 : cli::line_angle_between_deg(reference[i], opencl[i]),
               kAngleToleranceDeg);
     }
     return d;
@@ -124,11 +129,7 @@ Deviation compare_detection(const BoundaryDetection& reference, const BoundaryDe
     EXPECT_EQ(reference.flags.size(), opencl.flags.size());
     for (std::size_t i = 0; i < std::min(reference.flags.size(), opencl.flags.size()); ++i) {
         EXPECT_EQ(reference.kept_count[i], opencl.kept_count[i]) << "point " << i;
-        const bool near_gap = std::abs(reference.largest_gap[i] - params.theta_c()) < kDecisionBand;
-        const bool near_centroid =
-            params.centroid_offset > 0.0 &&
-            std::abs(reference.centroid_offset[i] - params.centroid_offset) < kDecisionBand;
-        if (near_gap || near_centroid) {
+        if (cli::boundary_decision_is_borderline(reference, params, i)) {
             ++d.excluded;
             continue;
         }
@@ -181,7 +182,7 @@ class StageEquivalence {
         std::vector<Eigen::Vector3d> ref, ocl;
         passes_of(*reference_).estimate_normals(base_.positions, lists, ref);
         passes_of(opencl_).estimate_normals(base_.positions, lists, ocl);
-        const std::vector<bool> ties = testing::ambiguous_plane_choices(
+        const std::vector<bool> ties = cli::plane_choice_ties(
             base_.positions, lists, kPlaneScoreBand * s_ * s_, kAngleToleranceDeg);
         expect_within(compare_normals(ref, ocl, ties), "normals (deg)");
         base_.normals = ref;
@@ -256,7 +257,8 @@ class StageEquivalence {
         std::size_t followed = 0;
         for (std::size_t q = 0; q < before.size(); ++q) {
             followed += ref_followed[q];
-            if (borderline_follow(before, after, lists, q)) {
+            if (cli::follow_decision_is_borderline(before, after, lists, q,
+                                                   kPositionTolerance * s_)) {
                 ++d.excluded;
                 continue;
             }
@@ -264,25 +266,6 @@ class StageEquivalence {
             d.add(q, ref_followed[q] == ocl_followed[q] ? 0.0 : 1.0, kPositionTolerance);
         }
         expect_within(d, "interior follow-up (s), " + std::to_string(followed) + " followed");
-    }
-
-    // Either test of the rule within the band for some candidate b; a boundary point that did
-    // not move (v_b = 0) decides nothing.
-    bool borderline_follow(const std::vector<Eigen::Vector3d>& before,
-                           const std::vector<Eigen::Vector3d>& after, const NeighbourLists& lists,
-                           std::size_t q) const {
-        for (const std::int32_t* j = lists.begin(q); j != lists.end(q); ++j) {
-            const auto b = static_cast<std::size_t>(*j);
-            const Eigen::Vector3d v = after[b] - before[b];
-            const Eigen::Vector3d offset = before[q] - before[b];
-            const double band = kPositionTolerance * s_ * v.norm();
-            if (v.norm() == 0.0) continue;
-            if (std::abs(offset.squaredNorm() - v.squaredNorm()) < 2.0 * band ||
-                std::abs(v.dot(offset)) < band) {
-                return true;
-            }
-        }
-        return false;
     }
 };
 

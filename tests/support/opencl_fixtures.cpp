@@ -1,6 +1,5 @@
 #include "support/opencl_fixtures.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -90,74 +89,6 @@ NamedCloud random_cloud(std::size_t count, std::uint64_t seed) {
     }
     return {"random-" + std::to_string(count) + "-seed-" + std::to_string(seed),
             make_point_cloud(std::move(world))};
-}
-
-double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    const double na = a.norm(), nb = b.norm();
-    if (na == 0.0 && nb == 0.0) return 0.0;
-    if (na == 0.0 || nb == 0.0) return 180.0;
-    // atan2 of |a x b| and a . b stays accurate for tiny angles, unlike acos.
-    return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
-}
-
-double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    const double angle = angle_deg(a, b);
-    return std::min(angle, 180.0 - angle);
-}
-
-namespace {
-
-struct Plane {
-    Eigen::Vector3d centroid;
-    Eigen::Vector3d normal;
-    double residual;
-};
-
-Plane fit(const std::vector<Eigen::Vector3d>& positions, const NeighbourLists& lists,
-          std::size_t i) {
-    std::vector<Eigen::Vector3d> members{positions[i]};
-    for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
-        members.push_back(positions[static_cast<std::size_t>(*j)]);
-    }
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (const auto& m : members) centroid += m;
-    centroid /= static_cast<double>(members.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const auto& m : members) covariance += (m - centroid) * (m - centroid).transpose();
-    covariance /= static_cast<double>(members.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-    return {centroid, solver.eigenvectors().col(0), std::max(0.0, solver.eigenvalues()(0))};
-}
-
-}  // namespace
-
-std::vector<bool> ambiguous_plane_choices(const std::vector<Eigen::Vector3d>& positions,
-                                          const NeighbourLists& lists, double band,
-                                          double angle_deg) {
-    std::vector<Plane> planes;
-    planes.reserve(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i) planes.push_back(fit(positions, lists, i));
-    std::vector<bool> ambiguous(positions.size(), false);
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        std::vector<std::size_t> candidates{i};
-        for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
-            candidates.push_back(static_cast<std::size_t>(*j));
-        }
-        std::vector<double> scores;
-        for (const std::size_t q : candidates) {
-            const double distance = (positions[i] - planes[q].centroid).dot(planes[q].normal);
-            scores.push_back(planes[q].residual + distance * distance);
-        }
-        const std::size_t best = static_cast<std::size_t>(
-            std::min_element(scores.begin(), scores.end()) - scores.begin());
-        for (std::size_t k = 0; k < candidates.size(); ++k) {
-            const bool rival = scores[k] - scores[best] <= band &&
-                               line_angle_deg(planes[candidates[k]].normal,
-                                              planes[candidates[best]].normal) > angle_deg;
-            if (rival) ambiguous[i] = true;
-        }
-    }
-    return ambiguous;
 }
 
 std::string cloud_bytes(const PointCloud& cloud) {

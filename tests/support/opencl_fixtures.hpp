@@ -43,21 +43,6 @@ std::vector<NamedCloud> real_building_inputs();
 /// a step and Gaussian noise; deterministic for `seed`.
 NamedCloud random_cloud(std::size_t count, std::uint64_t seed);
 
-/// Angle between two vectors in degrees (0 when both are zero, 180 when only one is).
-double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-
-/// Angle between the lines along a and b in degrees (sign-free).
-double line_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
-
-/// Per point, whether the plane choice of the normal estimation (algorithm.md D3 as the reference
-/// does it: the PCA plane of the point or of a neighbour with the lowest residual plus squared
-/// distance) is a near tie: some plane whose normal differs from the winner's by more than
-/// `angle_deg` scores within `band` (square metres) of it. Computed here in double, on its own,
-/// as the decision statistic the equivalence test excludes by rule.
-std::vector<bool> ambiguous_plane_choices(const std::vector<Eigen::Vector3d>& positions,
-                                          const NeighbourLists& lists, double band,
-                                          double angle_deg);
-
 /// The bytes of a cloud's positions and normals, for byte-identical comparisons.
 std::string cloud_bytes(const PointCloud& cloud);
 
