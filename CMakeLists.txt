@@ -28,6 +28,8 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
+# libpng writes the pictures of `lidar-refine render`.
+find_package(PNG REQUIRED)
 if(LIDAR_REFINE_WITH_OPENCL)
     find_package(OpenCL REQUIRED)
 endif()

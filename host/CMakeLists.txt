@@ -103,16 +103,24 @@ target_include_directories(lidar_refine_synth PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(lidar_refine_synth PUBLIC lidar_refine::lidar_refine)
 lidar_refine_set_warnings(lidar_refine_synth)
 
+# `lidar-refine render`: cameras, colours, splatting and PNG output (libpng).
+set(render_sources
+    render/camera.cpp render/colour_maps.cpp render/image.cpp render/local_spacing.cpp
+    render/picture.cpp render/png_writer.cpp render/point_colours.cpp render/splat_renderer.cpp
+    render/surface_normals.cpp)
+
 # The command line: its commands as a library (the tests reach the class selection), and main.
 add_library(lidar_refine_cli STATIC
     cli/arguments.cpp cli/batch_options.cpp cli/batch_outcome.cpp cli/batch_plan.cpp
     cli/batch_progress.cpp cli/batch_run.cpp cli/class_selection.cpp cli/command_convert.cpp cli/command_info.cpp
-    cli/command_bench.cpp cli/command_refine.cpp cli/command_synth.cpp cli/command_validate.cpp
-    cli/equivalence_rules.cpp cli/json_writer.cpp cli/refine_options.cpp cli/stage_comparison.cpp
-    cli/stage_validation.cpp cli/validation_report.cpp
-    cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp)
+    cli/command_bench.cpp cli/command_refine.cpp cli/command_render.cpp cli/command_synth.cpp
+    cli/command_validate.cpp cli/equivalence_rules.cpp cli/json_writer.cpp cli/refine_options.cpp
+    cli/stage_comparison.cpp cli/stage_validation.cpp cli/validation_report.cpp
+    cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp
+    ${render_sources})
 target_include_directories(lidar_refine_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth)
+target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth
+                      PRIVATE PNG::PNG)
 lidar_refine_set_warnings(lidar_refine_cli)
 add_executable(lidar-refine cli/main.cpp)
 target_link_libraries(lidar-refine PRIVATE lidar_refine_cli)

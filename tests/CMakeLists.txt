@@ -51,7 +51,7 @@ function(lidar_refine_test path)
 endfunction()
 
 foreach(name IN ITEMS discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
-                      point_cloud progress_meter shared_lists synth synth_truth)
+                      point_cloud progress_meter render shared_lists synth synth_truth)
     lidar_refine_test(unit/${name}_test)
 endforeach()
 foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data ply xyz)
@@ -66,6 +66,9 @@ endforeach()
 lidar_refine_test(cli/cli_test)
 lidar_refine_test(cli/batch_cli_test)
 lidar_refine_test(cli/validate_cli_test)
+lidar_refine_test(cli/render_cli_test)
+# The render test reads the PNGs back with libpng.
+target_link_libraries(render_cli_test PRIVATE PNG::PNG)
 if(LIDAR_REFINE_WITH_OPENCL)
     lidar_refine_test(opencl/opencl_infrastructure_test)
     lidar_refine_test(opencl/opencl_equivalence_test LABELS equivalence)

@@ -26,6 +26,7 @@ int dispatch(const std::string& command, const std::vector<std::string>& args) {
     if (command == "devices") return run_devices(args);
     if (command == "bench") return run_bench(args);
     if (command == "validate") return run_validate(args);
+    if (command == "render") return run_render(args);
     if (command == "--version" || command == "version") {
         std::printf("lidar-refine %s\n", kVersion);
         return 0;

@@ -21,6 +21,7 @@ void print_usage(std::FILE* out) {
         "  devices               list the OpenCL devices (for --device)\n"
         "  bench                 time every stage on the reference and on OpenCL\n"
         "  validate INPUT        compare the OpenCL engine with the reference, stage by stage\n"
+        "  render INPUT OUT.png  draw a cloud as a shaded picture (top or oblique view)\n"
         "\n"
         "`lidar-refine COMMAND --help` lists a command's options.\n"
         "Exit status: 0 success, 1 input or runtime error, 2 usage error.\n",
