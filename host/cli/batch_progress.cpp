@@ -4,12 +4,10 @@
 
 #include <cstdio>
 
+#include "core/timing.hpp"
+
 namespace lidar_refine::cli {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string duration_text(double seconds) {
     const long s = static_cast<long>(seconds + 0.5);

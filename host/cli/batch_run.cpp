@@ -14,15 +14,12 @@
 #include "cli/batch_progress.hpp"
 #include "cli/refine_file.hpp"
 #include "core/parallel.hpp"
+#include "core/timing.hpp"
 #include "lidar_refine/backend.hpp"
 #include "lidar_refine/io.hpp"
 
 namespace lidar_refine::cli {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 BatchOutcome refine_one(const BatchFile& file, const RefineCommandOptions& options,
                         const CheckedRefineOptions& checked, bool skip_existing,

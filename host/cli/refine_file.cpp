@@ -3,16 +3,10 @@
 #include <chrono>
 #include <utility>
 
+#include "core/timing.hpp"
 #include "lidar_refine/io.hpp"
 
 namespace lidar_refine::cli {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 RefineRun refine_file(const std::string& input_path, const std::string& output_path,
                       const RefineCommandOptions& options, const CheckedRefineOptions& checked,
