@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/upsampling/upsampling_reference.hpp"
+
 namespace lidar_refine::reference {
 namespace {
 
@@ -16,20 +18,31 @@ constexpr double kMinWeightSum = 1e-300;
 BilateralProjector::BilateralProjector(const InsertionState& state, const ProjectorParams& params)
     : state_(state), params_(params), influence_(params.sigma_g) {}
 
-double BilateralProjector::surface_offset(const Eigen::Vector3d& base,
-                                          const Eigen::Vector3d& normal) const {
+std::pair<double, double> BilateralProjector::surface_offsets(
+    const Eigen::Vector3d& base, const Eigen::Vector3d& normal_p,
+    const Eigen::Vector3d& normal_q) const {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    const bool has_q = is_unit(normal_q);
     state_.neighbours(base, params_.radius, found_);
     const auto& positions = state_.positions();
     const auto& normals = state_.normals();
-    double weighted = 0.0, weights = 0.0;
+    double weighted_p = 0.0, weights_p = 0.0, weighted_q = 0.0, weights_q = 0.0;
     for (const Neighbour& nb : found_) {
-        const double w = spatial_weight(std::sqrt(nb.distance_sq), params_.sigma_f) *
-                         influence_(1.0 - normal.dot(normals[nb.index]));
-        weighted += w * (positions[nb.index] - base).dot(normal);
-        weights += w;
+        const double f = spatial_weight(std::sqrt(nb.distance_sq), params_.sigma_f);
+        const Eigen::Vector3d offset = positions[nb.index] - base;
+        const Eigen::Vector3d& n_i = normals[nb.index];
+        const double w_p = f * influence_(1.0 - normal_p.dot(n_i));
+        weighted_p += w_p * offset.dot(normal_p);
+        weights_p += w_p;
+        if (has_q) {
+            const double w_q = f * influence_(1.0 - normal_q.dot(n_i));
+            weighted_q += w_q * offset.dot(normal_q);
+            weights_q += w_q;
+        }
     }
-    if (!(weights > kMinWeightSum)) return std::numeric_limits<double>::quiet_NaN();
-    return weighted / weights;
+    const double along_p = weights_p > kMinWeightSum ? weighted_p / weights_p : kNaN;
+    const double along_q = has_q && weights_q > kMinWeightSum ? weighted_q / weights_q : kNaN;
+    return {along_p, along_q};
 }
 
 Eigen::Vector3d BilateralProjector::line_offset(const Eigen::Vector3d& base,

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "neighbours/neighbours.hpp"
@@ -26,9 +27,13 @@ class BilateralProjector {
     BilateralProjector(const InsertionState& state, const ProjectorParams& params);
 
     /// algorithm.md 3.1: d(n) = sum_i w_i <p_i - base, n> / sum_i w_i over every point within
-    /// params.radius of `base`, w_i = f(|base - p_i|) g(1 - <n, n_i>). Metres along n; NaN when
-    /// every weight vanishes.
-    double surface_offset(const Eigen::Vector3d& base, const Eigen::Vector3d& normal) const;
+    /// params.radius of `base`, w_i = f(|base - p_i|) g(1 - <n, n_i>), in metres along n, for
+    /// n = normal_p and n = normal_q (the two candidates of an insertion) from one neighbourhood
+    /// query, each f computed once. NaN where every weight vanishes, and for normal_q when it is
+    /// not a unit vector.
+    std::pair<double, double> surface_offsets(const Eigen::Vector3d& base,
+                                              const Eigen::Vector3d& normal_p,
+                                              const Eigen::Vector3d& normal_q) const;
 
     /// algorithm.md 3.2: the bilateral average of the offsets from `base` to the lines through the
     /// boundary points of `block` within params.radius, each line along `direction`:

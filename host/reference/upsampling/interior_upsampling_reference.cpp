@@ -89,10 +89,8 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
             centre + std::min(distance / 2.0, params_.radius) * (qp - centre) / distance;
         // The cheap test first: a base point already crowded is not worth projecting.
         if (state_.has_point_within(base, params_.min_separation)) continue;
-        const double along_p = projector_.surface_offset(base, normal);
-        const Eigen::Vector3d normal_q = state_.normals()[q.index];
-        const double along_q = is_unit(normal_q) ? projector_.surface_offset(base, normal_q)
-                                                 : std::numeric_limits<double>::quiet_NaN();
+        const auto [along_p, along_q] =
+            projector_.surface_offsets(base, normal, state_.normals()[q.index]);
         if (std::isnan(along_p) || std::abs(along_p) > magnitude_or_infinity(along_q)) continue;
         const Eigen::Vector3d point = base + along_p * normal;
         if (state_.has_point_within(point, params_.min_separation)) continue;
