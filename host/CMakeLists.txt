@@ -117,6 +117,7 @@ add_library(lidar_refine_cli STATIC
     cli/command_validate.cpp cli/equivalence_rules.cpp cli/json_writer.cpp cli/refine_options.cpp
     cli/stage_comparison.cpp cli/stage_validation.cpp cli/validation_report.cpp
     cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp
+    cli/warning_context.cpp
     ${render_sources})
 target_include_directories(lidar_refine_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth

@@ -94,6 +94,11 @@ void make_output_folder(const std::string& folder) {
 
 }  // namespace
 
+std::string batch_file_label(const std::vector<BatchFile>& files, std::size_t index) {
+    return "[" + std::to_string(index + 1) + "/" + std::to_string(files.size()) + "] " +
+           files[index].input;
+}
+
 std::vector<BatchFile> plan_batch(const std::vector<std::string>& inputs,
                                   const BatchOptions& options) {
     check_options(options);

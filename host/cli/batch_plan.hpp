@@ -19,6 +19,9 @@ struct BatchFile {
     std::uintmax_t input_bytes = 0;  ///< 0 when it cannot be read: the work measure for the ETA
 };
 
+/// "[3/12] INPUT": how the batch's lines, errors and warnings name file `index`.
+std::string batch_file_label(const std::vector<BatchFile>& files, std::size_t index);
+
 /// The files of a batch: `inputs` are files or folders (a folder gives its .las, .laz, .ply and
 /// .xyz files, not its subfolders), then the lines of each --input-list. Creates the output
 /// folder when missing. Throws UsageError, InputError (a list that cannot be read) or IoError

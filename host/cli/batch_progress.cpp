@@ -38,8 +38,7 @@ BatchProgress::BatchProgress(const std::vector<BatchFile>& files, bool quiet, in
 }
 
 std::string BatchProgress::file_label(std::size_t index) const {
-    return "[" + std::to_string(index + 1) + "/" + std::to_string(files_.size()) + "] " +
-           files_[index].input;
+    return batch_file_label(files_, index);
 }
 
 std::string BatchProgress::overall_line() const {

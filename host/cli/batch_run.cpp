@@ -13,6 +13,7 @@
 #include "cli/batch_outcome.hpp"
 #include "cli/batch_progress.hpp"
 #include "cli/refine_file.hpp"
+#include "cli/warning_context.hpp"
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
 #include "lidar_refine/backend.hpp"
@@ -21,9 +22,10 @@
 namespace lidar_refine::cli {
 namespace {
 
-BatchOutcome refine_one(const BatchFile& file, const RefineCommandOptions& options,
-                        const CheckedRefineOptions& checked, bool skip_existing,
-                        const ProgressSink& progress) {
+// `label` names the file in its warnings, as in the batch's lines.
+BatchOutcome refine_one(const BatchFile& file, const std::string& label,
+                        const RefineCommandOptions& options, const CheckedRefineOptions& checked,
+                        bool skip_existing, const ProgressSink& progress) {
     BatchOutcome outcome;
     std::error_code error;
     // Outputs are renamed into place whole, so one that exists is complete.
@@ -31,7 +33,8 @@ BatchOutcome refine_one(const BatchFile& file, const RefineCommandOptions& optio
         outcome.status = BatchStatus::kSkipped;
         return outcome;
     }
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
+    const ScopedWarningContext context(label);
     try {
         outcome.run = refine_file(file.input, file.output, options, checked, progress);
         outcome.status = BatchStatus::kRefined;
@@ -80,8 +83,8 @@ int run_refine_batch(const std::vector<BatchFile>& files, const RefineCommandOpt
     auto work = [&] {
         ScopedHostThreadLimit limit(threads_per_job);
         for (std::size_t i = next++; i < files.size(); i = next++) {
-            finish(i, refine_one(files[i], options, checked, batch.skip_existing,
-                                 progress.stage_sink(i)));
+            finish(i, refine_one(files[i], batch_file_label(files, i), options, checked,
+                                 batch.skip_existing, progress.stage_sink(i)));
         }
     };
     std::vector<std::thread> workers;

@@ -2,6 +2,8 @@
 // parameters out of range), 1 input or runtime errors. Every error is one line on stderr (a
 // kernel build log follows its summary line). main() and the Python package's
 // `python -m lidar_refine` both run commands through here.
+#include <unistd.h>
+
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -10,6 +12,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
+#include "cli/warning_context.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
 #include "lidar_refine/version.hpp"
@@ -43,10 +46,14 @@ void print_error(const char* what) { std::fprintf(stderr, "lidar-refine: error: 
 }  // namespace
 
 void log_warnings_to_stderr() {
-    set_log_sink([](LogLevel level, const std::string& message) {
-        if (level == LogLevel::kWarning) {
-            std::fprintf(stderr, "lidar-refine: warning: %s\n", message.c_str());
-        }
+    // On a terminal a progress line may be waiting on stderr: clear it first (the next update
+    // redraws it), so the warning is a line of its own.
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    set_log_sink([terminal](LogLevel level, const std::string& message) {
+        if (level != LogLevel::kWarning) return;
+        const std::string& context = warning_context();
+        std::fprintf(stderr, "%slidar-refine: warning: %s%s%s\n", terminal ? "\r\033[K" : "",
+                     context.c_str(), context.empty() ? "" : ": ", message.c_str());
     });
 }
 

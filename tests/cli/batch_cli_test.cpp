@@ -135,6 +135,23 @@ TEST_F(BatchFolder, TwoJobsShareTheDeviceAndGiveOneJobsBytes) {
 }
 #endif
 
+TEST_F(BatchFolder, WarningsNameTheirFile) {
+    // A grid with one point written twice: refine warns that it repeats.
+    std::string xyz;
+    for (int x = 0; x < 30; ++x) {
+        for (int y = 0; y < 30; ++y) {
+            xyz += std::to_string(0.5 * x) + " " + std::to_string(0.5 * y) + " 10\n";
+        }
+    }
+    write_text(in("twice.xyz"), xyz + "1 1 10\n");
+    const auto r =
+        run_cli("refine " + in("twice.xyz") + " --output-dir " + dir_.file("out") + kSmooth);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("lidar-refine: warning: [1/1] " + in("twice.xyz") + ": refine: 1 points"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST_F(BatchFolder, SuffixAndFormatNameTheOutputs) {
     const auto r = run_cli("refine " + in("a.ply") + " " + in("c.las") + " --output-dir " +
                            dir_.file("in") + " --suffix _refined --output-format las" + kSmooth);
