@@ -11,6 +11,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "neighbours/neighbours.hpp"
+#include "support/neighbour_checks.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -51,14 +52,7 @@ std::vector<Cloud> clouds() {
     return out;
 }
 
-void expect_same(const std::vector<Neighbour>& got, const std::vector<Neighbour>& want,
-                 const std::string& what) {
-    ASSERT_EQ(got.size(), want.size()) << what;
-    for (std::size_t k = 0; k < got.size(); ++k) {
-        EXPECT_EQ(got[k].index, want[k].index) << what << ", neighbour " << k;
-        EXPECT_EQ(got[k].distance_sq, want[k].distance_sq) << what << ", neighbour " << k;
-    }
-}
+using testing::expect_same_neighbours;
 
 TEST(GridIndex, EveryPointsRadiusQueryEqualsTheTree) {
     for (const Cloud& c : clouds()) {
@@ -70,7 +64,7 @@ TEST(GridIndex, EveryPointsRadiusQueryEqualsTheTree) {
             for (const double r : {c.radius, 0.5 * c.radius, 0.0}) {
                 grid.radius_search(c.points[i], r, got);
                 tree.radius_search(c.points[i], r, want);
-                expect_same(got, want, c.name + ", point " + std::to_string(i));
+                expect_same_neighbours(got, want, c.name + ", point " + std::to_string(i));
                 total += got.size();
             }
         }
@@ -88,7 +82,8 @@ TEST(GridIndex, QueriesAwayFromThePointsAreAnsweredToo) {
           Eigen::Vector3d(0.0, 0.0, 50.0), Eigen::Vector3d(1e200, -1e200, 0.0)}) {
         grid.radius_search(q, c.radius, got);
         tree.radius_search(q, c.radius, want);
-        expect_same(got, want, "query (" + std::to_string(q.x()) + ", " + std::to_string(q.y()));
+        expect_same_neighbours(got, want,
+                               "query (" + std::to_string(q.x()) + ", " + std::to_string(q.y()));
     }
 }
 

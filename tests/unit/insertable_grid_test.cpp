@@ -10,18 +10,12 @@
 
 #include "lidar_refine/error.hpp"
 #include "neighbours/neighbours.hpp"
+#include "support/neighbour_checks.hpp"
 
 namespace lidar_refine {
 namespace {
 
-void expect_same(const std::vector<Neighbour>& got, const std::vector<Neighbour>& want,
-                 const std::string& what) {
-    ASSERT_EQ(got.size(), want.size()) << what;
-    for (std::size_t k = 0; k < got.size(); ++k) {
-        EXPECT_EQ(got[k].index, want[k].index) << what << ", neighbour " << k;
-        EXPECT_EQ(got[k].distance_sq, want[k].distance_sq) << what << ", neighbour " << k;
-    }
-}
+using testing::expect_same_neighbours;
 
 // Queries at the points, between them and outside the extent, at radii around the grid's own
 // (and ones far larger and smaller), compared with the tree; then the same after insertions
@@ -41,7 +35,8 @@ void check_against_tree(std::vector<Eigen::Vector3d> points, double radius,
             for (const double r : {0.0, 0.5 * radius, radius, 2.0 * radius, 9.0 * radius}) {
                 grid.radius_search(centre, r, got);
                 tree.radius_search(centre, r, want);
-                expect_same(got, want, name + ", " + stage + ", query " + std::to_string(q));
+                expect_same_neighbours(got, want,
+                                       name + ", " + stage + ", query " + std::to_string(q));
                 EXPECT_EQ(grid.any_within(centre, r), !want.empty()) << name << ", query " << q;
             }
         }

@@ -19,15 +19,16 @@ std::vector<Eigen::Vector3d> original_positions(const PointCloud& cloud) {
             cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count)};
 }
 
-std::vector<Eigen::Vector3d> boundary_positions(const PointCloud& cloud,
-                                                std::vector<std::uint32_t>& ids) {
-    std::vector<Eigen::Vector3d> out;
+// The boundary points, reported by their cloud indices.
+InsertableGrid boundary_grid(const PointCloud& cloud, double query_radius) {
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<std::uint32_t> ids;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
         if (!is_boundary(cloud.labels[i])) continue;
         ids.push_back(static_cast<std::uint32_t>(i));
-        out.push_back(cloud.positions[i]);
+        positions.push_back(cloud.positions[i]);
     }
-    return out;
+    return InsertableGrid(positions, ids, query_radius);
 }
 
 }  // namespace
@@ -38,9 +39,8 @@ InsertionState::InsertionState(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
       directions_(directions),
       all_(cloud.positions, {}, query_radius),
       originals_(original_positions(cloud), SearchSpace::k3d),
-      boundary_(boundary_positions(cloud, boundary_ids_), boundary_ids_, query_radius) {
+      boundary_(boundary_grid(cloud, query_radius)) {
     directions_.resize(cloud.size(), Eigen::Vector3d::Zero());
-    boundary_ids_ = {};  // boundary_ reports them now
 }
 
 void InsertionState::neighbours(const Eigen::Vector3d& centre, double radius,

@@ -52,10 +52,8 @@ class InsertionState {
     PointCloud& cloud_;
     std::vector<Eigen::Vector3d>& directions_;
     InsertableGrid all_;
-    PointIndex originals_;  // the k-d tree's nearest-point query, once an insertion
-    std::vector<std::uint32_t> boundary_ids_;  // cloud indices of the boundary points: declared
-                                               // before boundary_, whose initialiser fills it
-    InsertableGrid boundary_;
+    PointIndex originals_;     // the k-d tree's nearest-point query, once an insertion
+    InsertableGrid boundary_;  // the boundary points, by cloud index
     mutable std::vector<Neighbour> scratch_;
 };
 
