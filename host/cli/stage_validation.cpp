@@ -5,9 +5,7 @@
 
 #include "cli/stage_validation.hpp"
 
-#include <array>
 #include <cmath>
-#include <set>
 #include <utility>
 
 #include "cli/equivalence_rules.hpp"
@@ -50,18 +48,6 @@ std::vector<std::uint8_t> boundary_flags(const PointCloud& cloud) {
     std::vector<std::uint8_t> flags(cloud.size(), 0);
     for (std::size_t i = 0; i < cloud.size(); ++i) flags[i] = is_boundary(cloud.labels[i]) ? 1 : 0;
     return flags;
-}
-
-// Per point of the collapsed cloud, the index of the input point it stands for: the first
-// occurrence of each position in input order (duplicate_collapse.hpp).
-std::vector<std::size_t> representatives(const PointCloud& cloud) {
-    std::vector<std::size_t> first;
-    std::set<std::array<double, 3>> seen;
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const Eigen::Vector3d& p = cloud.positions[i];
-        if (seen.insert({p.x(), p.y(), p.z()}).second) first.push_back(i);
-    }
-    return first;
 }
 
 // The chain of stages: `base_` holds the reference's output so far, the input of the next stage.
@@ -383,7 +369,7 @@ ValidationResult validate_stages(const PointCloud& cloud, const RefineParams& pa
                      candidate, perturb, result.stages, result.host_stages);
     chain.run(steps);
     if (result.duplicates > 0) {
-        const std::vector<std::size_t> input_index = representatives(cloud);
+        const std::vector<std::size_t> input_index = collapse.representative_inputs();
         for (auto& stage : result.stages) {
             for (auto& point : stage.worst) {
                 if (point.index < input_index.size()) point.index = input_index[point.index];

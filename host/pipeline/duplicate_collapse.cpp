@@ -68,6 +68,16 @@ DuplicateCollapse::DuplicateCollapse(PointCloud& cloud) {
     cloud = std::move(representatives);
 }
 
+std::vector<std::size_t> DuplicateCollapse::representative_inputs() const {
+    // Representatives take slots in input order, so an input point is one exactly when its slot
+    // is the next one.
+    std::vector<std::size_t> inputs;
+    for (std::size_t i = 0; i < slot_of_.size(); ++i) {
+        if (slot_of_[i] == inputs.size()) inputs.push_back(i);
+    }
+    return inputs;
+}
+
 void DuplicateCollapse::expand(PointCloud& refined,
                                std::vector<Eigen::Vector3d>& directions) const {
     if (duplicates_ == 0) return;

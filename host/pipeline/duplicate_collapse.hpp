@@ -21,6 +21,10 @@ class DuplicateCollapse {
     /// Points whose position equals an earlier point's exactly.
     std::size_t duplicates() const { return duplicates_; }
 
+    /// Per point of the collapsed cloud, the index of the input point it stands for (the first
+    /// occurrence of its position); empty when the cloud had no duplicates.
+    std::vector<std::size_t> representative_inputs() const;
+
     /// `refined` (the representatives after the stages, inserted points after them) back as the
     /// whole cloud: every copy takes its representative's position, normal, label and roof
     /// block and keeps its own class and attribute record; inserted points follow. `directions`
