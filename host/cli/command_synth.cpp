@@ -30,6 +30,10 @@ std::vector<OptionSpec> scene_options(SceneOptions& options) {
          [&options](const std::vector<std::string>& v) {
              options.sampling = parse_sampling(v[0]);
          }},
+        {"--scan-degrees",
+         {"DEGREES"},
+         "angle of the scan lines off the x axis, in (0, 90) (default 7; --sampling scanlines)",
+         store_double(options.scanline_degrees, "--scan-degrees")},
         {"--noise",
          {"SIGMA_M"},
          "Gaussian noise standard deviation, metres",

@@ -14,7 +14,6 @@
 namespace lidar_refine::synth {
 namespace {
 
-constexpr double kScanlineDegrees = 7.0;  // keeps scan lines off the grid axes
 constexpr int kJitterTries = 8;
 constexpr int kHoleAttempts = 2000;
 
@@ -48,8 +47,8 @@ Eigen::Vector2d jitter(const Eigen::Vector2d& p, const Eigen::Vector2d& half,
 }
 
 std::vector<Eigen::Vector2d> sample_scanlines(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                                              double spacing, Rng& rng) {
-    const Eigen::Vector2d u = scanline_direction();
+                                              double spacing, double degrees, Rng& rng) {
+    const Eigen::Vector2d u = scanline_direction(degrees);
     const Eigen::Vector2d v(-u.y(), u.x());
     const double along = spacing / std::sqrt(3.0);
     const double across = spacing * std::sqrt(3.0);
@@ -110,14 +109,18 @@ double Rng::normal() {
     return r * std::cos(2.0 * kPi * u2);
 }
 
-Eigen::Vector2d scanline_direction() {
-    const double angle = kScanlineDegrees * kPi / 180.0;
+Eigen::Vector2d scanline_direction(double degrees) {
+    const double angle = degrees * kPi / 180.0;
     return {std::cos(angle), std::sin(angle)};
 }
 
 std::vector<Eigen::Vector2d> sample_rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                                              double spacing, Sampling mode, Rng& rng) {
-    if (mode == Sampling::kScanlines) return sample_scanlines(lo, hi, spacing, rng);
+                                              double spacing, const SamplePattern& pattern,
+                                              Rng& rng) {
+    const Sampling mode = pattern.mode;
+    if (mode == Sampling::kScanlines) {
+        return sample_scanlines(lo, hi, spacing, pattern.scanline_degrees, rng);
+    }
     const Eigen::Vector2d size = hi - lo;
     const std::size_t nx = intervals(size.x(), spacing);
     const std::size_t ny = intervals(size.y(), spacing);
@@ -143,7 +146,8 @@ std::vector<Eigen::Vector2d> sample_rectangle(const Eigen::Vector2d& lo, const E
 
 std::vector<Eigen::Vector2d> sample_rectangle_graded(const Eigen::Vector2d& lo,
                                                      const Eigen::Vector2d& hi, double spacing,
-                                                     Sampling mode, Rng& rng) {
+                                                     const SamplePattern& pattern, Rng& rng) {
+    const Sampling mode = pattern.mode;
     const Eigen::Vector2d size = hi - lo;
     const auto local_spacing = [&](double x) {
         return spacing * std::pow(2.0, 0.5 - (x - lo.x()) / size.x());
@@ -152,7 +156,7 @@ std::vector<Eigen::Vector2d> sample_rectangle_graded(const Eigen::Vector2d& lo,
         // Thin a pattern of the finest spacing: keeping (finest / local)^2 gives density 1/h^2.
         const double finest = spacing / std::sqrt(2.0);
         std::vector<Eigen::Vector2d> out;
-        for (const auto& p : sample_rectangle(lo, hi, finest, mode, rng)) {
+        for (const auto& p : sample_rectangle(lo, hi, finest, pattern, rng)) {
             const double ratio = finest / local_spacing(p.x());
             if (rng.uniform() < ratio * ratio) out.push_back(p);
         }

@@ -39,22 +39,30 @@ enum Stream : std::uint64_t {
     kStreamHoles = 5,
 };
 
+/// How samples are laid out: the mode and, for scan lines, the along-track angle off the x axis
+/// (degrees in (0, 90); the default keeps the lines off the grid axes).
+struct SamplePattern {
+    Sampling mode = Sampling::kGrid;
+    double scanline_degrees = 7.0;
+};
+
 /// x-y samples of the closed rectangle [lo, hi] at about `spacing` metres (density
 /// 1/spacing^2). Grid: a lattice through the corners (the step adjusted so that the edges are
 /// sampled); jitter: that lattice with each sample moved uniformly within its cell; random:
-/// as many uniform samples as the grid has; scanlines: lines 7 degrees off the x axis,
+/// as many uniform samples as the grid has; scanlines: lines pattern.scanline_degrees off x,
 /// sqrt(3) * spacing apart, samples spacing / sqrt(3) apart along each line.
 std::vector<Eigen::Vector2d> sample_rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                                              double spacing, Sampling mode, Rng& rng);
+                                              double spacing, const SamplePattern& pattern,
+                                              Rng& rng);
 
 /// Like sample_rectangle, but the local spacing varies smoothly along x from spacing * sqrt(2)
 /// at lo.x to spacing / sqrt(2) at hi.x (density grows by a factor of 4).
 std::vector<Eigen::Vector2d> sample_rectangle_graded(const Eigen::Vector2d& lo,
                                                      const Eigen::Vector2d& hi, double spacing,
-                                                     Sampling mode, Rng& rng);
+                                                     const SamplePattern& pattern, Rng& rng);
 
-/// Along-track direction of the scanline pattern (unit x-y vector, 7 degrees off x).
-Eigen::Vector2d scanline_direction();
+/// Along-track direction of the scanline pattern (unit x-y vector, `degrees` off x).
+Eigen::Vector2d scanline_direction(double degrees);
 
 /// Indices of a uniform random subset of [0, n) of size round(keep * n) (at least 1 when
 /// n > 0), in increasing order.

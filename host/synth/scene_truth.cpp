@@ -20,7 +20,7 @@ std::size_t steps_for(double length, double step) {
 }  // namespace
 
 RoofSceneTruth::RoofSceneTruth(std::vector<Roof> roofs, std::optional<Ground> ground)
-    : roofs_(std::move(roofs)), ground_(std::move(ground)) {
+    : roofs_(std::move(roofs)), features_(feature_segments(roofs_)), ground_(std::move(ground)) {
     if (roofs_.empty()) {
         cell_offsets_.assign(2, 0);
         return;
@@ -59,6 +59,57 @@ RoofSceneTruth::RoofSceneTruth(std::vector<Roof> roofs, std::optional<Ground> gr
         cell_roofs_.insert(cell_roofs_.end(), cell.begin(), cell.end());
         cell_offsets_.push_back(static_cast<std::uint32_t>(cell_roofs_.size()));
     }
+}
+
+std::vector<std::vector<RoofSceneTruth::Segment>> RoofSceneTruth::feature_segments(
+    const std::vector<Roof>& roofs) {
+    constexpr double kOnLine = 1e-6;  // metres: vertices this close count as on the edge
+    std::vector<std::vector<Segment>> features(roofs.size());
+    for (std::size_t r = 0; r < roofs.size(); ++r) {
+        const Roof& roof = roofs[r];
+        // Creases: face edges whose midpoint is not on the outline.
+        for (const auto& face : roof.faces) {
+            const std::size_t n = face.polygon.size();
+            for (std::size_t e = 0; e < n; ++e) {
+                const Eigen::Vector2d& a = face.polygon[e];
+                const Eigen::Vector2d& b = face.polygon[(e + 1) % n];
+                if (polygon_edge_distance(roof.outline, 0.5 * (a + b)) > kOnLine) {
+                    features[r].push_back({a, b});
+                }
+            }
+        }
+        // Steps: the overlap of an outline edge with a collinear outline edge of another roof.
+        const std::size_t n = roof.outline.size();
+        for (std::size_t e = 0; e < n; ++e) {
+            const Eigen::Vector2d& a = roof.outline[e];
+            const Eigen::Vector2d& b = roof.outline[(e + 1) % n];
+            const Eigen::Vector2d ab = b - a;
+            const double length2 = ab.squaredNorm();
+            if (!(length2 > 0.0)) continue;
+            for (std::size_t o = 0; o < roofs.size(); ++o) {
+                if (o == r) continue;
+                const auto& other = roofs[o].outline;
+                for (std::size_t f = 0; f < other.size(); ++f) {
+                    const Eigen::Vector2d& c = other[f];
+                    const Eigen::Vector2d& d = other[(f + 1) % other.size()];
+                    if (segment_distance(a, b, c) > kOnLine && segment_distance(c, d, a) > kOnLine)
+                        continue;
+                    const double cross_c = std::abs(ab.x() * (c - a).y() - ab.y() * (c - a).x());
+                    const double cross_d = std::abs(ab.x() * (d - a).y() - ab.y() * (d - a).x());
+                    const double tolerance = kOnLine * std::sqrt(length2);
+                    if (cross_c > tolerance || cross_d > tolerance) continue;
+                    const double tc = (c - a).dot(ab) / length2;
+                    const double td = (d - a).dot(ab) / length2;
+                    const double t0 = std::max(0.0, std::min(tc, td));
+                    const double t1 = std::min(1.0, std::max(tc, td));
+                    if ((t1 - t0) * std::sqrt(length2) > kOnLine) {
+                        features[r].push_back({a + t0 * ab, a + t1 * ab});
+                    }
+                }
+            }
+        }
+    }
+    return features;
 }
 
 std::int64_t RoofSceneTruth::cell_x(double x) const {
@@ -126,6 +177,16 @@ double RoofSceneTruth::distance_to_surface(const Eigen::Vector3d& world) const {
 double RoofSceneTruth::distance_to_outline(const Eigen::Vector3d& world) const {
     const Eigen::Vector2d xy = xy_of(world);
     return nearest(xy, [&](std::uint32_t r) { return roof_outline_distance(roofs_[r], xy); });
+}
+
+double RoofSceneTruth::distance_to_feature(const Eigen::Vector3d& world) const {
+    const Eigen::Vector2d xy = xy_of(world);
+    return nearest(xy, [&](std::uint32_t r) {
+        double best = kInfinity;
+        for (const auto& segment : features_[r])
+            best = std::min(best, segment_distance(segment.a, segment.b, xy));
+        return best;
+    });
 }
 
 bool RoofSceneTruth::inside_footprint(const Eigen::Vector3d& world) const {

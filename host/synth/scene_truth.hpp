@@ -32,6 +32,7 @@ class RoofSceneTruth final : public SceneTruth {
     std::vector<Eigen::Vector3d> sample_surface(double step) const override;
     std::vector<Eigen::Vector3d> sample_outline(double step) const override;
     double distance_to_ground(const Eigen::Vector3d& world) const override;
+    double distance_to_feature(const Eigen::Vector3d& world) const override;
 
     const std::vector<Roof>& roofs() const { return roofs_; }
     /// Index of the roof whose closed footprint holds `xy`, or -1.
@@ -49,7 +50,14 @@ class RoofSceneTruth final : public SceneTruth {
     std::int64_t cell_x(double x) const;
     std::int64_t cell_y(double y) const;
 
+    // The x-y segments of creases and steps of each roof (step edges belong to both roofs).
+    struct Segment {
+        Eigen::Vector2d a, b;
+    };
+    static std::vector<std::vector<Segment>> feature_segments(const std::vector<Roof>& roofs);
+
     std::vector<Roof> roofs_;
+    std::vector<std::vector<Segment>> features_;
     std::vector<Eigen::Vector2d> roof_lo_;  // x-y bounding boxes of the outlines
     std::vector<Eigen::Vector2d> roof_hi_;
     std::optional<Ground> ground_;

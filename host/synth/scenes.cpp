@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "core/constants.hpp"
 #include "lidar_refine/error.hpp"
 #include "synth/roof_shapes.hpp"
 #include "synth/sampling.hpp"
@@ -50,6 +51,17 @@ std::vector<Roof> square_hole() {
     Roof roof = synth::make_flat_roof(synth::rectangle({0.0, 0.0}, {20.0, 20.0}), 10.0);
     roof.holes.push_back(synth::Circle{{10.0, 10.0}, 5.0});
     return {roof};
+}
+
+// A flat roof over a 72-gon of radius 9 m: a curved outline (5 degrees per vertex).
+std::vector<Roof> round_roof() {
+    constexpr int kVertices = 72;
+    std::vector<Eigen::Vector2d> outline;
+    for (int k = 0; k < kVertices; ++k) {
+        const double t = 2.0 * kPi * k / kVertices;
+        outline.emplace_back(9.0 * std::cos(t), 9.0 * std::sin(t));
+    }
+    return {synth::make_flat_roof(std::move(outline), 12.0)};
 }
 
 std::vector<Roof> nonuniform_plane() {
@@ -103,6 +115,8 @@ const std::vector<SceneRecipe>& recipes() {
                  synth::make_flat_roof(synth::rectangle({24.0, 0.0}, {32.0, 10.0}), 11.0)};
          },
          false, false},
+        {"round", "flat roof at 12 m over a circle of radius 9 m (a 72-gon): a curved outline",
+         round_roof, false, false},
         {"tile", "ground + buildings (flat, gable, hip, L, two-level); ~100,000 points by default",
          nullptr, false, false},
     };
@@ -122,12 +136,13 @@ const SceneRecipe& find_recipe(const std::string& name) {
 
 // Samples each roof with its own pattern through its bounding-box corners, so that straight
 // outline edges carry samples.
-void sample_roofs(const std::vector<Roof>& roofs, double spacing, Sampling mode, bool graded,
-                  synth::Rng& rng, std::vector<Eigen::Vector3d>& points) {
+void sample_roofs(const std::vector<Roof>& roofs, double spacing,
+                  const synth::SamplePattern& pattern, bool graded, synth::Rng& rng,
+                  std::vector<Eigen::Vector3d>& points) {
     for (const auto& roof : roofs) {
         const auto samples =
-            graded ? synth::sample_rectangle_graded(roof.lo(), roof.hi(), spacing, mode, rng)
-                   : synth::sample_rectangle(roof.lo(), roof.hi(), spacing, mode, rng);
+            graded ? synth::sample_rectangle_graded(roof.lo(), roof.hi(), spacing, pattern, rng)
+                   : synth::sample_rectangle(roof.lo(), roof.hi(), spacing, pattern, rng);
         for (const auto& p : samples) {
             if (synth::roof_contains(roof, p)) {
                 points.emplace_back(p.x(), p.y(), synth::roof_height(roof, p));
@@ -153,6 +168,10 @@ void SceneOptions::validate() const {
         sampling != Sampling::kRandom && sampling != Sampling::kScanlines) {
         throw InvalidParameter("synth: sampling " + std::to_string(static_cast<int>(sampling)) +
                                " is not a mode");
+    }
+    if (!(scanline_degrees > 0.0 && scanline_degrees < 90.0)) {
+        throw InvalidParameter("synth: scanline_degrees " + format_number(scanline_degrees) +
+                               " is out of range (0, 90)");
     }
     if (!std::isfinite(noise_sigma)) {
         throw InvalidParameter("synth: noise_sigma " + format_number(noise_sigma) +
@@ -195,10 +214,11 @@ SyntheticScene make_scene(const std::string& name, const SceneOptions& options) 
     std::vector<std::uint8_t> classes;
     synth::Rng holes_rng(options.seed, synth::kStreamHoles);
     synth::Rng sampling_rng(options.seed, synth::kStreamSampling);
+    const synth::SamplePattern pattern{options.sampling, options.scanline_degrees};
     if (recipe.roofs) {
         roofs = recipe.roofs();
         synth::cut_random_holes(roofs, options.holes, spacing, holes_rng, name);
-        sample_roofs(roofs, spacing, options.sampling, recipe.graded, sampling_rng, points);
+        sample_roofs(roofs, spacing, pattern, recipe.graded, sampling_rng, points);
         classes.assign(points.size(), kClassBuilding);
     } else {
         synth::Rng layout_rng(options.seed, synth::kStreamLayout);
@@ -206,7 +226,7 @@ SyntheticScene make_scene(const std::string& name, const SceneOptions& options) 
             options.target_points > 0 ? options.target_points : synth::kDefaultTilePoints;
         synth::TileLayout layout = synth::make_tile_layout(density, target, layout_rng);
         synth::cut_random_holes(layout.roofs, options.holes, spacing, holes_rng, name);
-        synth::sample_tile(layout, spacing, options.sampling, sampling_rng, points, classes);
+        synth::sample_tile(layout, spacing, pattern, sampling_rng, points, classes);
         roofs = std::move(layout.roofs);
         ground = layout.ground;
     }

@@ -23,7 +23,8 @@ enum class Sampling {
     kJitter,
     /// uniform random, as many samples as the lattice has
     kRandom,
-    /// aerial pattern: lines 7 degrees off the x axis, sqrt(3) s apart, samples s / sqrt(3)
+    /// aerial pattern: lines SceneOptions::scanline_degrees (default 7) off the x axis, sqrt(3)
+    /// s apart, samples s / sqrt(3)
     /// apart along each line (random phase per line); density stays 1 / s^2
     kScanlines,
 };
@@ -37,6 +38,8 @@ struct SceneOptions {
     /// Points per m^2 of x-y footprint; 0 = the default 4 (spacing 0.5 m). Range (0, 1e4].
     double density = 0.0;
     Sampling sampling = Sampling::kGrid;
+    /// Angle of the scan lines off the x axis, degrees in (0, 90); kScanlines only.
+    double scanline_degrees = 7.0;
     /// Std-dev of isotropic 3D Gaussian noise, metres. < 0 = the scene's default: 1% of the
     /// truth's bounding-box diagonal for "wedge" and "two-blocks" (as in the paper), else 0.
     double noise_sigma = 0.0;
@@ -72,6 +75,13 @@ class SceneTruth {
     virtual std::vector<Eigen::Vector3d> sample_surface(double step) const = 0;
     /// Dense samples of the true outline (world), `step` metres apart or finer.
     virtual std::vector<Eigen::Vector3d> sample_outline(double step) const = 0;
+    /// x-y distance from a world point to the nearest true feature line, metres: a crease
+    /// (ridge, hip or valley: the edge between two faces of one roof) or a step (an outline
+    /// edge shared by two roofs); infinity for scenes without either.
+    virtual double distance_to_feature(const Eigen::Vector3d& world) const {
+        (void)world;
+        return std::numeric_limits<double>::infinity();
+    }
     /// Distance from a world point to the true ground (scenes with ground: the tile), metres;
     /// infinity for scenes without ground.
     virtual double distance_to_ground(const Eigen::Vector3d& world) const {
@@ -89,7 +99,7 @@ struct SyntheticScene {
 };
 
 /// Names accepted by make_scene, with a one-line description each (sizes and defaults):
-/// two-blocks, square-hole, wedge, nonuniform-plane, gable, plane, tile.
+/// two-blocks, square-hole, wedge, nonuniform-plane, gable, plane, hip, l-shape, round, tile.
 std::vector<std::pair<std::string, std::string>> scene_catalogue();
 
 /// Generates a scene by name; throws InvalidParameter for an unknown name (listing the valid

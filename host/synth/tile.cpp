@@ -84,10 +84,11 @@ TileLayout make_tile_layout(double density, std::size_t target_points, Rng& rng)
     return layout;
 }
 
-void sample_tile(const TileLayout& layout, double spacing, Sampling mode, Rng& rng,
+void sample_tile(const TileLayout& layout, double spacing, const SamplePattern& pattern, Rng& rng,
                  std::vector<Eigen::Vector3d>& points, std::vector<std::uint8_t>& classes) {
     const RoofSceneTruth lookup(layout.roofs);
-    const auto samples = sample_rectangle(layout.ground.lo, layout.ground.hi, spacing, mode, rng);
+    const auto samples =
+        sample_rectangle(layout.ground.lo, layout.ground.hi, spacing, pattern, rng);
     points.reserve(samples.size());
     classes.reserve(samples.size());
     for (const auto& p : samples) {

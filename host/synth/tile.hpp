@@ -29,7 +29,7 @@ TileLayout make_tile_layout(double density, std::size_t target_points, Rng& rng)
 
 /// Samples the whole tile with one pattern: a sample inside a building outline lands on its
 /// roof (class 6; dropped inside a hole), any other sample on the ground (class 2).
-void sample_tile(const TileLayout& layout, double spacing, Sampling mode, Rng& rng,
+void sample_tile(const TileLayout& layout, double spacing, const SamplePattern& pattern, Rng& rng,
                  std::vector<Eigen::Vector3d>& points, std::vector<std::uint8_t>& classes);
 
 }  // namespace lidar_refine::synth

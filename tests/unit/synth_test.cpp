@@ -54,8 +54,8 @@ TEST(SynthTest, CatalogueNamesEveryScene) {
         names.insert(name);
     }
     const std::set<std::string> expected = {
-        "two-blocks", "square-hole", "wedge", "nonuniform-plane", "gable", "plane",
-        "hip",        "l-shape",     "tile"};
+        "two-blocks", "square-hole", "wedge", "nonuniform-plane", "gable", "plane", "hip",
+        "l-shape",    "round",       "tile"};
     EXPECT_EQ(names, expected);
 }
 
