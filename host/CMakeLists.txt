@@ -12,6 +12,7 @@ set(neighbours_sources
     neighbours/stage_lists.cpp)
 set(pipeline_sources
     pipeline/duplicate_collapse.cpp pipeline/memory_estimate.cpp pipeline/refine.cpp
+    pipeline/boundary_push.cpp
     pipeline/roof_blocks.cpp
     pipeline/smoothing_stages.cpp
     pipeline/smoothing_step.cpp pipeline/spacing.cpp pipeline/upsampling_stages.cpp)

@@ -3,16 +3,17 @@
  *
  * For point p: candidates are CSR row i, sorted by distance, excluding p; the first
  * radius_counts[i] lie within r (decided by the host in double). A candidate is kept unless
- * |z_j - z_p| > h or it coincides with p in the tangent plane (|q|^2 <= coincident_sq). The
- * neighbourhood is the kept candidates within r, or the min_neighbours first kept ones,
- * whichever are more (one pass over the row, stopping as soon as that is decided). Projections q =
- * (<d, u>, <d, v>) use the tangent frame of algorithm.md section 1 (u = the x-axis projected onto
- * the plane, the y-axis where |n_x| > 0.9; v = n x u). Outputs per point: the largest circular gap
- * between the sorted angles atan2(q) (2 pi with fewer than 2 neighbours), the centroid offset |sum
- * q| / sum |q| (0 without neighbours), the kept neighbourhood size, and the flag: boundary when
- * that size < 3 or (gap > theta_c and, if centroid_threshold > 0, offset > centroid_threshold).
- * Gaps within LR_GAP_TIE_MARGIN above theta_c count as ties (shared_types.h), so exact-arithmetic
- * ties of regular grids do not flip on float rounding.
+ * |<p_j - p, n_p>| > h (its height above p's tangent plane) or it coincides with p in the
+ * tangent plane (|q|^2 <= coincident_sq). The neighbourhood is the kept candidates within r, or
+ * the min_neighbours first kept ones, whichever are more (one pass over the row, stopping as soon
+ * as that is decided). Projections q = (<d, u>, <d, v>) use the tangent frame of algorithm.md
+ * section 1 (u = the x-axis projected onto the plane, the y-axis where |n_x| > 0.9; v = n x u).
+ * Outputs per point: the largest circular gap between the sorted angles atan2(q) (2 pi with fewer
+ * than 2 neighbours), the centroid offset |sum q| / sum |q| (0 without neighbours), the kept
+ * neighbourhood size, and the flag: boundary when that size < 3 or (gap > theta_c and, if
+ * centroid_threshold > 0, offset > centroid_threshold). Gaps within LR_GAP_TIE_MARGIN above theta_c
+ * count as ties (shared_types.h), so exact-arithmetic ties of regular grids do not flip on float
+ * rounding.
  *
  * Private memory: up to LR_BOUNDARY_SORT_CAP angles are insertion-sorted in a private array;
  * with more neighbours an exact O(k^2) successor search recomputes angles and stores none.
@@ -29,14 +30,14 @@
 #define kTwoPi 6.28318530717958647692f
 
 typedef struct {
-    float3 u, v;
+    float3 n, u, v;
     float h, coincident_sq;
 } Frame;
 
 /* Projection of candidate k onto p's tangent plane; false if the candidate is dropped. */
 bool project(__global const float* positions, int stride, int i, int j, Frame f, float2* q) {
     const float3 d = lr_offset(positions, stride, i, j);
-    if (fabs(d.z) > f.h) return false;
+    if (fabs(lr_dot3(d, f.n)) > f.h) return false; /* height above p's tangent plane */
     *q = (float2)(lr_dot3(d, f.u), lr_dot3(d, f.v));
     return lr_dot2(*q, *q) > f.coincident_sq;
 }
@@ -76,6 +77,7 @@ __kernel void boundary_detection(__global const float* positions, const int stri
     const float3 n = lr_load3(normals, stride, i);
     const float3 axis = fabs(n.x) > 0.9f ? (float3)(0.0f, 1.0f, 0.0f) : (float3)(1.0f, 0.0f, 0.0f);
     Frame f;
+    f.n = n;
     f.u = lr_normalise3_or_zero(axis - lr_dot3(axis, n) * n);
     f.v = lr_cross3(n, f.u);
     f.h = height_tolerance;

@@ -60,6 +60,7 @@ endforeach()
 foreach(name IN ITEMS boundary_detection boundary_position_smoothing boundary_upsampling
                       edge_cases feature_enhancing interior_upsampling invariance
                       normal_estimation normal_smoothing position_smoothing roof_blocks spacing
+                      boundary_push
                       upsampling_edge_cases)
     lidar_refine_test(reference/${name}_test)
 endforeach()

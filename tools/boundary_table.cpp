@@ -25,7 +25,8 @@ constexpr int kSeeds = 3;
 
 struct Row {
     double input = 0.0, smoothed = 0.0, refined = 0.0;
-    double outside_input = 0.0, outside_smoothed = 0.0;  // farthest outside the footprint, m
+    // Farthest outside the footprint, metres.
+    double outside_input = 0.0, outside_smoothed = 0.0, outside_refined = 0.0;
 };
 
 // The farthest x-y distance outside the true footprint of any point of `cloud`, metres.
@@ -38,8 +39,9 @@ double farthest_outside(const lr::SceneTruth& truth, const lr::PointCloud& cloud
     return farthest;
 }
 
-lr::SyntheticScene scene_of(const std::string& name, int seed) {
+lr::SyntheticScene scene_of(const std::string& name, double scan_degrees, int seed) {
     lr::SceneOptions options;
+    options.scanline_degrees = scan_degrees;
     options.density = 25.0;
     options.sampling = lr::Sampling::kScanlines;
     options.noise_sigma = 0.25 / 5.0;  // 0.25 s at s = 0.2 m
@@ -58,12 +60,13 @@ void boundary_positions(const lr::PointCloud& input, const lr::PointCloud& outpu
     }
 }
 
-Row measure(const std::string& name, int seed) {
-    const lr::SyntheticScene scene = scene_of(name, seed);
+Row measure(const std::string& name, double scan_degrees, int seed,
+            const lr::RefineParams& params) {
+    const lr::SyntheticScene scene = scene_of(name, scan_degrees, seed);
     const auto backend = lr::make_reference_backend();
     lr::PointCloud smoothed = scene.cloud;
-    const lr::RefineReport report = lr::refine_point_cloud(smoothed, lr::RefineParams{}, *backend,
-                                                           lr::RefineSteps::smoothing_only());
+    const lr::RefineReport report =
+        lr::refine_point_cloud(smoothed, params, *backend, lr::RefineSteps::smoothing_only());
     const double reach = 2.0 * report.params.boundary.radius;
     std::vector<Eigen::Vector3d> before, after;
     boundary_positions(scene.cloud, smoothed, before, after);
@@ -83,37 +86,56 @@ Row measure(const std::string& name, int seed) {
     row.outside_smoothed = farthest_outside(*scene.truth, smoothed);
 
     lr::PointCloud refined = scene.cloud;
-    lr::refine_point_cloud(refined, lr::RefineParams{}, *backend);
+    lr::refine_point_cloud(refined, params, *backend);
     std::vector<Eigen::Vector3d> labelled;
     for (std::size_t i = 0; i < refined.size(); ++i) {
         if (lr::is_boundary(refined.labels[i])) labelled.push_back(refined.world(i));
     }
     row.refined = lr::near_outline_error(*scene.truth, labelled, reach).mean;
+    row.outside_refined = farthest_outside(*scene.truth, refined);
     return row;
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    lr::RefineParams params;
+    if (argc == 3 && std::string(argv[1]) == "--push") {
+        params.boundary_push.fraction = std::stod(argv[2]);
+    } else if (argc != 1) {
+        std::fprintf(stderr, "usage: boundary_table [--push FRACTION]\n");
+        return 2;
+    }
+    std::printf("boundary push %.2f\n\n", params.boundary_push.fraction);
     std::printf(
         "| scene (scan lines, 25 pts/m^2, noise 0.25 s, 2 holes; mean of seeds 1-%d) | input (m) "
         "| after smoothing (m) | ratio | after the pipeline (m) | ratio | farthest outside: input, "
-        "smoothed (m) |\n",
+        "smoothed, refined (m) |\n",
         kSeeds);
     std::printf("|---|---|---|---|---|---|---|\n");
-    for (const char* name : {"hip", "l-shape", "two-blocks", "square-hole", "gable"}) {
+    // The scenes with the scan lines 7 degrees off x, then steeper angles and a curved
+    // outline.
+    const std::vector<std::pair<std::string, double>> scenes = {
+        {"hip", 7.0},   {"l-shape", 7.0},  {"two-blocks", 7.0}, {"square-hole", 7.0},
+        {"gable", 7.0}, {"round", 7.0},    {"hip", 45.0},       {"l-shape", 45.0},
+        {"hip", 80.0},  {"l-shape", 80.0},
+    };
+    for (const auto& [name, degrees] : scenes) {
         Row mean;
         for (int seed = 1; seed <= kSeeds; ++seed) {
-            const Row r = measure(name, seed);
+            const Row r = measure(name, degrees, seed, params);
             mean.input += r.input / kSeeds;
             mean.smoothed += r.smoothed / kSeeds;
             mean.refined += r.refined / kSeeds;
             mean.outside_input = std::max(mean.outside_input, r.outside_input);
             mean.outside_smoothed = std::max(mean.outside_smoothed, r.outside_smoothed);
+            mean.outside_refined = std::max(mean.outside_refined, r.outside_refined);
         }
-        std::printf("| %s | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f, %.3f |\n", name, mean.input,
-                    mean.smoothed, mean.smoothed / mean.input, mean.refined,
-                    mean.refined / mean.input, mean.outside_input, mean.outside_smoothed);
+        std::printf(
+            "| %s, lines %.0f deg | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f, %.3f, %.3f |\n",
+            name.c_str(), degrees, mean.input, mean.smoothed, mean.smoothed / mean.input,
+            mean.refined, mean.refined / mean.input, mean.outside_input, mean.outside_smoothed,
+            mean.outside_refined);
     }
     return 0;
 }

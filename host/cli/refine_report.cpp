@@ -31,7 +31,9 @@ void write_params(JsonWriter& json, const RefineParams& p) {
     json.field("boundary_position_radius_m", p.boundary_position_smoothing.radius)
         .field("boundary_position_iterations", p.boundary_position_smoothing.iterations)
         .field("interior_follow", p.interior_follow.enabled)
-        .field("interior_follow_radius_m", p.interior_follow.radius);
+        .field("interior_follow_radius_m", p.interior_follow.radius)
+        .field("boundary_push", p.boundary_push.fraction)
+        .field("boundary_push_window_m", p.boundary_push.window);
     json.field("gamma_m", p.upsampling.gamma)
         .field("gamma_max_m", p.upsampling.gamma_max)
         .field("gamma_enhance_m", p.enhance.gamma_enhance)
@@ -84,7 +86,8 @@ std::string format_refine_report(const RefineRun& run) {
         .field("roof_blocks", s.roof_blocks)
         .field("boundary_points", s.boundary_points)
         .field("boundary_moved", s.boundary_moved)
-        .field("interior_followed", s.interior_followed);
+        .field("interior_followed", s.interior_followed)
+        .field("boundary_pushed", s.boundary_pushed);
     json.field("steps_run", std::string(r.smoothed ? "smooth " : "") +
                                 (r.upsampled ? "upsample " : "") + (r.enhanced ? "enhance" : ""));
     json.field("parameters_resolved", s.spacing > 0.0);

@@ -121,6 +121,17 @@ void InteriorFollowParams::validate() const {
     check_derived_length("interior_follow.radius", radius);
 }
 
+void BoundaryPushParams::validate() const {
+    if (!std::isfinite(fraction) || fraction < 0.0 || fraction > 1.0) {
+        reject("boundary_push.fraction", fraction, "[0, 1]");
+    }
+    check_derived_length("boundary_push.window", window);
+    if (!std::isfinite(max_share_of_window) || max_share_of_window <= 0.0 ||
+        max_share_of_window > 1.0) {
+        reject("boundary_push.max_share_of_window", max_share_of_window, "(0, 1]");
+    }
+}
+
 void UpsamplingParams::validate() const {
     check_derived_length("upsampling.gamma", gamma);
     check_derived_length("upsampling.gamma_max", gamma_max);
@@ -154,6 +165,7 @@ void RefineParams::validate() const {
     boundary_direction_smoothing.validate();
     boundary_position_smoothing.validate();
     interior_follow.validate();
+    boundary_push.validate();
     upsampling.validate();
     enhance.validate();
     if (!std::isfinite(max_memory_gb) || max_memory_gb < 0.0) {
@@ -184,6 +196,7 @@ RefineParams RefineParams::resolve(double s) const {
     position.radius = or_default(position.radius, r);
     position.sigma_f = or_default(position.sigma_f, position.radius / 2.0);
     out.interior_follow.radius = or_default(interior_follow.radius, r);
+    out.boundary_push.window = or_default(boundary_push.window, 2.0 * r);
     out.upsampling.gamma = or_default(upsampling.gamma, s);
     out.upsampling.gamma_max = or_default(upsampling.gamma_max, 2.0 * out.upsampling.gamma);
     out.enhance.gamma_enhance = or_default(enhance.gamma_enhance, out.upsampling.gamma / 2.0);
@@ -211,6 +224,7 @@ RefineParams RefineParams::resolve(double s) const {
     check_relative_length("boundary_direction_smoothing.radius", direction.radius, s);
     check_relative_length("boundary_position_smoothing.radius", position.radius, s);
     check_relative_length("interior_follow.radius", out.interior_follow.radius, s);
+    check_relative_length("boundary_push.window", out.boundary_push.window, s, 2.0 * kLongest);
     check_relative_length("upsampling.gamma", out.upsampling.gamma, s);
     check_relative_length("upsampling.gamma_max", out.upsampling.gamma_max, s, 2.0 * kLongest);
     check_relative_length("enhance.gamma_enhance", out.enhance.gamma_enhance, s);

@@ -1,8 +1,11 @@
-// algorithm.md D4: roof blocks as connected components of "within r and |dz| <= h".
+// algorithm.md D4: roof blocks as connected components of "in each other's neighbourhood and
+// within h of each other's tangent plane"; the neighbourhood is boundary detection's (N_r(p), or
+// the min_neighbours nearest within max_radius where N_r(p) holds fewer).
 
 #include <algorithm>
 #include <numeric>
 
+#include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/stages.hpp"
 #include "neighbours/stage_lists.hpp"
@@ -33,6 +36,13 @@ class DisjointSets {
     std::vector<std::size_t> parent_;
 };
 
+// Whether q lies within h of p's tangent plane and p within h of q's: a slope of any steepness
+// is one surface, a step higher than h is not (docs/decisions.md, "Roof blocks").
+bool same_surface(const PointCloud& cloud, std::size_t p, std::size_t q, double h) {
+    const Eigen::Vector3d d = cloud.positions[q] - cloud.positions[p];
+    return std::abs(d.dot(cloud.normals[p])) <= h && std::abs(d.dot(cloud.normals[q])) <= h;
+}
+
 bool position_less(const Eigen::Vector3d& a, std::size_t ia, const Eigen::Vector3d& b,
                    std::size_t ib) {
     if (a.x() != b.x()) return a.x() < b.x();
@@ -51,8 +61,16 @@ std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params)
             "resolved (RefineParams::resolve), got " +
             std::to_string(params.radius) + " and " + std::to_string(params.height_tolerance));
     }
-    return compute_roof_blocks_with_lists(cloud, params,
-                                          radius_lists_with_self(cloud.positions, params.radius));
+    if (!(params.max_radius > 0.0)) {
+        throw InvalidParameter(
+            "params: boundary.max_radius must be resolved (RefineParams::resolve), got " +
+            std::to_string(params.max_radius));
+    }
+    require_normals(cloud, "compute_roof_blocks");
+    return compute_roof_blocks_with_lists(
+        cloud, params,
+        radius_lists_with_minimum(cloud.positions, params.radius, params.max_radius,
+                                  boundary_candidate_minimum(params)));
 }
 
 std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryParams& params,
@@ -63,14 +81,23 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
                          " points, the cloud has " + std::to_string(n));
     }
     DisjointSets sets(n);
+    const double r_sq = params.radius * params.radius;
+    const auto minimum = static_cast<std::size_t>(params.min_neighbours);
+    std::vector<std::size_t> kept;
     for (std::size_t i = 0; i < n; ++i) {
+        // The neighbourhood boundary detection uses: every kept candidate within r, or the
+        // `minimum` nearest kept ones (candidates are sorted by distance).
+        kept.clear();
+        std::size_t within_radius = 0;
         for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
             const auto k = static_cast<std::size_t>(*j);
-            if (std::abs(cloud.positions[k].z() - cloud.positions[i].z()) <=
-                params.height_tolerance) {
-                sets.unite(i, k);
-            }
+            if (k == i || !same_surface(cloud, i, k, params.height_tolerance)) continue;
+            kept.push_back(k);
+            if ((cloud.positions[k] - cloud.positions[i]).squaredNorm() <= r_sq)
+                within_radius = kept.size();
         }
+        const std::size_t used = std::max(within_radius, std::min(minimum, kept.size()));
+        for (std::size_t u = 0; u < used; ++u) sets.unite(i, kept[u]);
     }
     // Number blocks by their lexicographically smallest point, so labels survive reordering.
     std::vector<std::size_t> representative(n, n);

@@ -97,22 +97,13 @@ struct InputPositionLists {
     NeighbourLists normals;    // empty unless normals are estimated
     NeighbourLists smoothing;  // N_r with the point, normal smoothing radius
     NeighbourLists positions;  // position smoothing, when its radius differs
-    NeighbourLists roof;       // roof blocks, when no smoothing list has boundary.radius
-    NeighbourLists boundary;   // boundary detection's candidates
-    bool smooth = true;        // the smoothing lists were built
+    NeighbourLists boundary;   // boundary detection's and the roof blocks' candidates
 };
-
-// Whether the roof blocks need a list of their own (no smoothing list shares their radius).
-bool roof_needs_own_list(const RefineParams& p, bool smooth) {
-    return !smooth || (p.boundary.radius != p.normal_smoothing.radius &&
-                       p.boundary.radius != p.position_smoothing.radius);
-}
 
 InputPositionLists build_input_position_lists(const PointCloud& cloud, const RefineParams& p,
                                               bool estimate_normals, bool smooth,
                                               RowSearch search) {
     SharedListRadii radii;
-    radii.radii = {p.boundary.radius};
     if (smooth) {
         radii.radii.push_back(p.normal_smoothing.radius);
         radii.radii.push_back(p.position_smoothing.radius);
@@ -127,15 +118,11 @@ InputPositionLists build_input_position_lists(const PointCloud& cloud, const Ref
         lists.normals =
             shared.radius_or_knn_lists(p.normals.radius, static_cast<std::size_t>(p.normals.k));
     }
-    lists.smooth = smooth;
     if (smooth) {
         lists.smoothing = shared.radius_lists_with_self(p.normal_smoothing.radius);
         if (p.position_smoothing.radius != p.normal_smoothing.radius) {
             lists.positions = shared.radius_lists_with_self(p.position_smoothing.radius);
         }
-    }
-    if (roof_needs_own_list(p, smooth)) {
-        lists.roof = shared.radius_lists_with_self(p.boundary.radius);
     }
     lists.boundary = shared.release_boundary_candidates();
     return lists;
@@ -144,12 +131,6 @@ InputPositionLists build_input_position_lists(const PointCloud& cloud, const Ref
 const NeighbourLists& position_lists(const InputPositionLists& lists, const RefineParams& p) {
     return p.position_smoothing.radius == p.normal_smoothing.radius ? lists.smoothing
                                                                     : lists.positions;
-}
-
-const NeighbourLists& roof_lists(const InputPositionLists& lists, const RefineParams& p) {
-    if (roof_needs_own_list(p, lists.smooth)) return lists.roof;
-    if (p.boundary.radius == p.normal_smoothing.radius) return lists.smoothing;
-    return position_lists(lists, p);
 }
 
 }  // namespace
@@ -212,9 +193,7 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
         });
     }
     stages.run("roof_blocks", 1, [&] {
-        report.roof_blocks =
-            compute_roof_blocks_with_lists(cloud, p.boundary, roof_lists(lists, p));
-        lists.roof = NeighbourLists{};
+        report.roof_blocks = compute_roof_blocks_with_lists(cloud, p.boundary, lists.boundary);
         return report.roof_blocks;
     });
     stages.run("boundary_detection", 1, [&] {
@@ -251,6 +230,12 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
             report.interior_followed = counts.interior_followed;
             return counts.boundary_moved + counts.interior_followed;
         });
+        if (p.boundary_push.fraction > 0.0) {
+            stages.run("boundary_push", 1, [&] {
+                report.boundary_pushed = push_boundary_outward(cloud, directions, p.boundary_push);
+                return report.boundary_pushed;
+            });
+        }
     }
     stages.run("morton_restore", 1, [&] {
         morton->restore(directions);

@@ -14,7 +14,8 @@ namespace lidar_refine {
 /// over and freed as soon as the backend allows (ComputeBackend::estimate_normals_consuming).
 void estimate_normals_with_lists(PointCloud& cloud, Backend& backend, NeighbourLists lists);
 
-/// compute_roof_blocks; `lists` = radius_lists_with_self(positions, params.radius).
+/// compute_roof_blocks; `lists` = radius_lists_with_minimum(positions, params.radius,
+/// params.max_radius, 2 * params.min_neighbours), the candidates of detect_boundary. Needs normals.
 std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryParams& params,
                                            const NeighbourLists& lists);
 

@@ -43,15 +43,17 @@ PointResult classify(const std::vector<Eigen::Vector3d>& positions,
                      const BoundaryParams& params, std::size_t i,
                      std::vector<Eigen::Vector2d>& projected, std::vector<double>& angles) {
     const Eigen::Vector3d& p = positions[i];
+    const Eigen::Vector3d& n = normals[i];
     Eigen::Vector3d u, v;
-    tangent_frame(normals[i], u, v);
+    tangent_frame(n, u, v);
     const double r_sq = params.radius * params.radius;
     const double coincident_sq = 1e-18 * r_sq;
     projected.clear();
     std::size_t within_radius = 0;
     for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
         const Eigen::Vector3d d = positions[static_cast<std::size_t>(*j)] - p;
-        if (std::abs(d.z()) > params.height_tolerance) continue;
+        // Height above p's tangent plane, not in z: a steep roof plane keeps its neighbours.
+        if (std::abs(d.dot(n)) > params.height_tolerance) continue;
         const Eigen::Vector2d q(d.dot(u), d.dot(v));
         if (q.squaredNorm() <= coincident_sq) continue;  // duplicates have no direction
         projected.push_back(q);

@@ -58,7 +58,8 @@ struct BoundaryParams {
     double beta = 2.0;
     /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
-    /// Height tolerance h, metres: neighbours with |z_i - z_p| > h belong to another roof block.
+    /// Height tolerance h, metres: neighbours farther than h from p's tangent plane belong to
+    /// another roof block (algorithm.md D4).
     /// Default 0 = 2 s. Valid: 0 or > 0. Larger values merge roof blocks across smaller steps.
     double height_tolerance = 0.0;
     /// Angular gap threshold theta_c, degrees. Default 90 (paper: pi/2). Valid: (0, 360).
@@ -179,6 +180,27 @@ struct InteriorFollowParams {
     void validate() const;
 };
 
+/// Outline push (algorithm.md 2.7, a departure): after boundary position smoothing each
+/// boundary point moves outward on its tangent plane, across its boundary direction, to the
+/// local envelope of the boundary plus `fraction` of the across-edge sample gap the boundary
+/// does not already spread over, because the true edge lies on average half a gap beyond the
+/// outermost row of samples (docs/decisions.md, "Outline push").
+struct BoundaryPushParams {
+    /// Share of the across-edge gap the boundary moves out. Default 0.5 (the expected position
+    /// of the edge in the gap); 0 = off, the paper's boundary. Valid: [0, 1].
+    double fraction = 0.5;
+    /// Side of the square window on the roof side of the point that the gap is counted in,
+    /// metres. Default 0 = 2 beta s (boundary.max_radius). Valid: 0 or > 0. It should span
+    /// several rows: smaller windows make the estimate coarser.
+    double window = 0.0;
+    /// Longest move, as a share of `window`. Default 0.15 (0.6 s at the defaults). Valid:
+    /// (0, 1]. Bounds the move where few rows make the gap estimate large; docs/decisions.md
+    /// has the trade between the mean and the farthest point outside.
+    double max_share_of_window = 0.15;
+
+    void validate() const;
+};
+
 /// Interior and boundary gap filling (algorithm.md 3.1, 3.2).
 struct UpsamplingParams {
     /// Target spacing gamma, metres. Default 0 = s. Valid: 0 or > 0. Smaller values insert more
@@ -236,6 +258,7 @@ struct RefineParams {
     BoundaryDirectionSmoothingParams boundary_direction_smoothing;
     BoundaryPositionSmoothingParams boundary_position_smoothing;
     InteriorFollowParams interior_follow;
+    BoundaryPushParams boundary_push;
     UpsamplingParams upsampling;
     FeatureEnhanceParams enhance;
     /// Memory the smoothing step may plan for, GB (1e9 bytes). Default 0 = 80% of the

@@ -41,6 +41,7 @@ struct SmoothingReport {
     std::size_t boundary_points = 0;
     std::size_t boundary_moved = 0;
     std::size_t interior_followed = 0;
+    std::size_t boundary_pushed = 0;  ///< boundary points moved out by the outline push (2.7)
     std::vector<StageReport> stages;  ///< in execution order
     double total_seconds = 0.0;
 };

@@ -79,9 +79,11 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
 /// existing normals. Throws InvalidParameter for unresolved or out-of-range params.
 void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend);
 
-/// algorithm.md D4: fills cloud.roof_blocks with connected components of "q in N_r(p) and
-/// |z_q - z_p| <= h". Labels are 0..count-1, numbered by each block's lexicographically smallest
-/// (x, y, z) position, so they do not depend on point order. Returns the block count.
+/// algorithm.md D4: fills cloud.roof_blocks with connected components of "q in p's boundary
+/// detection neighbourhood and each within h of the other's tangent plane". Needs normals (throws
+/// InputError without them) and resolved params (InvalidParameter). Labels are 0..count-1, numbered
+/// by each block's lexicographically smallest (x, y, z) position, so they do not depend on point
+/// order. Returns the block count.
 std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params);
 
 /// algorithm.md section 1 + D5: fills cloud.labels with kBoundary / kInterior for every point and
@@ -122,6 +124,16 @@ BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
                                                   const BoundaryPositionSmoothingParams& params,
                                                   const InteriorFollowParams& follow,
                                                   Backend& backend);
+
+/// algorithm.md 2.7 (a departure): moves every boundary point on its tangent plane, across its
+/// direction, to the local envelope of the boundary plus params.fraction of the across-edge
+/// sample gap the boundary does not spread over (at most params.max_share_of_window *
+/// params.window either way); a point whose outward side is undecided (its same-block
+/// neighbourhood's centroid lies on its line) stays. One Jacobi pass. Needs labels,
+/// normals, roof blocks and one direction per point (InputError otherwise) and resolved params
+/// (InvalidParameter). Returns the number of points moved.
+std::size_t push_boundary_outward(PointCloud& cloud, const std::vector<Eigen::Vector3d>& directions,
+                                  const BoundaryPushParams& params);
 
 /// What one up-sampling pass did.
 struct UpsamplingReport {

@@ -59,6 +59,9 @@ class BoundarySmoothingTest : public testing::BackendTest {};
 // first sample ring lies on average 0.16 m (0.3 s) from the true circle, on the roof side,
 // even without noise, which no smoothing that keeps points on the sampled roof removes
 // (docs/results.md).
+// The grid of Fig. 9 runs through the square's corners, so its outermost samples lie on the
+// straight edge itself: the outline push (2.7), which assumes the edge lies in the gap beyond
+// them as in a scan, is off here and the smoothing stages of 2.3-2.6 are measured alone.
 TEST_P(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
     struct Case {
         double fraction;
@@ -72,7 +75,9 @@ TEST_P(BoundarySmoothingTest, PullsTheBoundaryTowardsTheTrueOutline) {
         const SyntheticScene scene = figure9(c.fraction, c.seed);
         PointCloud cloud = scene.cloud;
         Backend& backend = this->backend();
-        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps::smoothing_only());
+        RefineParams params;
+        params.boundary_push.fraction = 0.0;
+        refine_point_cloud(cloud, params, backend, RefineSteps::smoothing_only());
         const EdgeScores e = score_edges(scene, cloud);
         ASSERT_GT(e.outer, 50u);
         ASSERT_GT(e.hole, 40u);

@@ -101,7 +101,11 @@ TEST_P(FeatureEnhance, FlatRoofGainsPointsOnlyNearTheOutline) {
 TEST_P(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
     SyntheticScene scene = make_scene("plane", SceneOptions{});
     const double s = scene.nominal_spacing;
-    const RefineReport report = testing::refine_with(scene.cloud, s, RefineSteps{}, {}, &backend());
+    // The grid's outermost samples lie on the outline: the outline push (algorithm.md 2.7),
+    // which assumes the edge lies beyond them as in a scan, is off.
+    const RefineReport report = testing::refine_with(
+        scene.cloud, s, RefineSteps{}, [](RefineParams& p) { p.boundary_push.fraction = 0.0; },
+        &backend());
     EXPECT_EQ(report.enhancing.boundary_features,
               report.smoothing.boundary_points + report.boundary_upsampling.inserted);
     EXPECT_GT(report.enhancing.boundary.inserted, 20u);

@@ -82,7 +82,10 @@ TEST(GapsVersusHoles, SmallHoleIsFilledOnThePlane) {
 TEST(GapsVersusHoles, LargeHoleIsPreserved) {
     const double radius = 3.0 * kSpacing;
     PointCloud cloud = plane_with_hole(radius);
-    const RefineReport report = testing::refine_with(cloud, kSpacing, smooth_and_upsample());
+    // Grid samples on the outline: the outline push is off (see Fig8Test).
+    const RefineReport report =
+        testing::refine_with(cloud, kSpacing, smooth_and_upsample(),
+                             [](RefineParams& p) { p.boundary_push.fraction = 0.0; });
     std::size_t rim_flagged = 0;
     for (std::size_t i = 0; i < report.input_points; ++i) {
         if ((cloud.positions[i] - kCentre).norm() < radius + 0.75 * kSpacing) {
@@ -114,8 +117,13 @@ TEST_P(Fig8Test, EndsNearGammaAndKeepsBoundaries) {
     const double s = scene.nominal_spacing;
     PointCloud& cloud = scene.cloud;
     const std::vector<double> before = testing::nearest_neighbour_distances(cloud.positions);
-    const RefineReport report = testing::refine_with(
-        cloud, s, smooth_and_upsample(), [&](RefineParams& p) { p.upsampling.gamma = factor * s; });
+    // The grid's outermost samples lie on the outline, so the outline push (which assumes the
+    // edge lies in the gap beyond them, as in a scan) is off: this checks the filling alone.
+    const RefineReport report =
+        testing::refine_with(cloud, s, smooth_and_upsample(), [&](RefineParams& p) {
+            p.upsampling.gamma = factor * s;
+            p.boundary_push.fraction = 0.0;
+        });
     const double gamma = factor * s;
     const std::vector<double> after = testing::nearest_neighbour_distances(cloud.positions);
 
