@@ -23,7 +23,8 @@ target_link_libraries(boundary_table PRIVATE lidar_refine::lidar_refine lidar_re
 lidar_refine_set_warnings(boundary_table)
 
 # The wall table of docs/results.md (boundary spread and offset along BGT footprint walls).
-add_executable(wall_spread_table "${CMAKE_CURRENT_SOURCE_DIR}/wall_spread_table.cpp")
+add_executable(wall_spread_table "${CMAKE_CURRENT_SOURCE_DIR}/wall_spread_table.cpp"
+                                 "${CMAKE_CURRENT_SOURCE_DIR}/footprint_walls.cpp")
 target_link_libraries(wall_spread_table PRIVATE lidar_refine::lidar_refine)
 target_compile_definitions(wall_spread_table PRIVATE
                            LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
