@@ -3,7 +3,8 @@
  *
  * For point p: candidates are CSR row i, sorted by distance, excluding p; the first
  * radius_counts[i] lie within r (decided by the host in double). A candidate is kept unless
- * |<p_j - p, n_p>| > h (its height above p's tangent plane) or it coincides with p in the
+ * both |z_j - z_p| > h and |<p_j - p, n_p>| > h (its height above p's tangent plane: steep
+ * planes keep their neighbours, noisy normals on flat roofs too) or it coincides with p in the
  * tangent plane (|q|^2 <= coincident_sq). The neighbourhood is the kept candidates within r, or
  * the min_neighbours first kept ones, whichever are more (one pass over the row, stopping as soon
  * as that is decided). Projections q = (<d, u>, <d, v>) use the tangent frame of algorithm.md
@@ -37,7 +38,8 @@ typedef struct {
 /* Projection of candidate k onto p's tangent plane; false if the candidate is dropped. */
 bool project(__global const float* positions, int stride, int i, int j, Frame f, float2* q) {
     const float3 d = lr_offset(positions, stride, i, j);
-    if (fabs(lr_dot3(d, f.n)) > f.h) return false; /* height above p's tangent plane */
+    /* within h in z or above p's tangent plane */
+    if (fabs(d.z) > f.h && fabs(lr_dot3(d, f.n)) > f.h) return false;
     *q = (float2)(lr_dot3(d, f.u), lr_dot3(d, f.v));
     return lr_dot2(*q, *q) > f.coincident_sq;
 }

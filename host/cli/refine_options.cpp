@@ -48,8 +48,8 @@ std::vector<OptionSpec> refine_option_table(RefineCommandOptions& o) {
          store_double(p.boundary.beta, "--beta")},
         {"--height-tolerance",
          {"METRES"},
-         "h: neighbours farther from a point's tangent plane belong to another roof block "
-         "(default 2 s)",
+         "h: neighbours farther in z and from a point's tangent plane belong to another roof "
+         "block (default 2 s)",
          store_double(p.boundary.height_tolerance, "--height-tolerance")},
         {"--theta-c-deg",
          {"DEGREES"},

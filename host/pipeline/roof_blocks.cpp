@@ -1,6 +1,7 @@
 // algorithm.md D4: roof blocks as connected components of "in each other's neighbourhood and
-// within h of each other's tangent plane"; the neighbourhood is boundary detection's (N_r(p), or
-// the min_neighbours nearest within max_radius where N_r(p) holds fewer).
+// within h of each other in z or of each other's tangent plane"; the neighbourhood is boundary
+// detection's (N_r(p), or the min_neighbours nearest within max_radius where N_r(p) holds
+// fewer).
 
 #include <algorithm>
 #include <numeric>
@@ -36,10 +37,12 @@ class DisjointSets {
     std::vector<std::size_t> parent_;
 };
 
-// Whether q lies within h of p's tangent plane and p within h of q's: a slope of any steepness
-// is one surface, a step higher than h is not (docs/decisions.md, "Roof blocks").
+// Whether p and q lie within h of each other in z, or each within h of the other's tangent
+// plane: a slope of any steepness is one surface, a step higher than h is not, and a noisy
+// normal on a flat roof does not cut it (docs/decisions.md, "Roof blocks").
 bool same_surface(const PointCloud& cloud, std::size_t p, std::size_t q, double h) {
     const Eigen::Vector3d d = cloud.positions[q] - cloud.positions[p];
+    if (std::abs(d.z()) <= h) return true;
     return std::abs(d.dot(cloud.normals[p])) <= h && std::abs(d.dot(cloud.normals[q])) <= h;
 }
 

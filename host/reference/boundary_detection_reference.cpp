@@ -52,8 +52,11 @@ PointResult classify(const std::vector<Eigen::Vector3d>& positions,
     std::size_t within_radius = 0;
     for (const std::int32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
         const Eigen::Vector3d d = positions[static_cast<std::size_t>(*j)] - p;
-        // Height above p's tangent plane, not in z: a steep roof plane keeps its neighbours.
-        if (std::abs(d.dot(n)) > params.height_tolerance) continue;
+        // Within h in z or above p's tangent plane: a steep roof plane keeps its neighbours, and
+        // a tilted noisy normal on a flat roof does not drop them.
+        if (std::abs(d.z()) > params.height_tolerance &&
+            std::abs(d.dot(n)) > params.height_tolerance)
+            continue;
         const Eigen::Vector2d q(d.dot(u), d.dot(v));
         if (q.squaredNorm() <= coincident_sq) continue;  // duplicates have no direction
         projected.push_back(q);

@@ -58,8 +58,8 @@ struct BoundaryParams {
     double beta = 2.0;
     /// Neighbourhood radius r, metres. Default 0 = beta * s. Valid: 0 or > 0.
     double radius = 0.0;
-    /// Height tolerance h, metres: neighbours farther than h from p's tangent plane belong to
-    /// another roof block (algorithm.md D4).
+    /// Height tolerance h, metres: neighbours farther than h from p both in z and from p's
+    /// tangent plane belong to another roof block (algorithm.md D4).
     /// Default 0 = 2 s. Valid: 0 or > 0. Larger values merge roof blocks across smaller steps.
     double height_tolerance = 0.0;
     /// Angular gap threshold theta_c, degrees. Default 90 (paper: pi/2). Valid: (0, 360).

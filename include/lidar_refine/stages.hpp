@@ -80,10 +80,10 @@ SpacingEstimate estimate_spacing(const PointCloud& cloud, const SpacingParams& p
 void estimate_normals(PointCloud& cloud, const NormalParams& params, Backend& backend);
 
 /// algorithm.md D4: fills cloud.roof_blocks with connected components of "q in p's boundary
-/// detection neighbourhood and each within h of the other's tangent plane". Needs normals (throws
-/// InputError without them) and resolved params (InvalidParameter). Labels are 0..count-1, numbered
-/// by each block's lexicographically smallest (x, y, z) position, so they do not depend on point
-/// order. Returns the block count.
+/// detection neighbourhood and within h of each other in z or of each other's tangent plane". Needs
+/// normals (throws InputError without them) and resolved params (InvalidParameter). Labels are
+/// 0..count-1, numbered by each block's lexicographically smallest (x, y, z) position, so they do
+/// not depend on point order. Returns the block count.
 std::size_t compute_roof_blocks(PointCloud& cloud, const BoundaryParams& params);
 
 /// algorithm.md section 1 + D5: fills cloud.labels with kBoundary / kInterior for every point and
