@@ -22,6 +22,13 @@ add_executable(boundary_table "${CMAKE_CURRENT_SOURCE_DIR}/boundary_table.cpp")
 target_link_libraries(boundary_table PRIVATE lidar_refine::lidar_refine lidar_refine::synth)
 lidar_refine_set_warnings(boundary_table)
 
+# The feature enhancing table of docs/decisions.md (where enhancing inserts, ridge error, growth).
+add_executable(enhancing_table "${CMAKE_CURRENT_SOURCE_DIR}/enhancing_table.cpp")
+target_link_libraries(enhancing_table PRIVATE lidar_refine::lidar_refine lidar_refine::synth)
+target_compile_definitions(enhancing_table PRIVATE
+                           LIDAR_REFINE_DATA_DIR="${LIDAR_REFINE_DATA_DIR}")
+lidar_refine_set_warnings(enhancing_table)
+
 # The wall table of docs/results.md (boundary spread and offset along BGT footprint walls).
 add_executable(wall_spread_table "${CMAKE_CURRENT_SOURCE_DIR}/wall_spread_table.cpp"
                                  "${CMAKE_CURRENT_SOURCE_DIR}/footprint_walls.cpp")

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
@@ -124,6 +126,75 @@ TEST_P(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
         EXPECT_LE(scene.truth->distance_to_outline(w), worst_boundary + 0.01 * s)
             << testing::describe_point(w);
         EXPECT_EQ(scene.cloud.labels[i], PointLabel::kInsertedFeature);
+    }
+}
+
+// Aerial scan lines (25 pts/m^2, s = 0.2 m), noise 0.25 s, two holes: the conditions under
+// which smoothed normals stray enough to open gaps anywhere.
+SyntheticScene scan_line_scene(const std::string& name, int seed) {
+    SceneOptions options;
+    options.density = 25.0;
+    options.sampling = Sampling::kScanlines;
+    options.noise_sigma = 0.25 * 0.2;
+    options.holes = 2;
+    options.seed = static_cast<std::uint64_t>(seed);
+    return make_scene(name, options);
+}
+
+// Where enhancing is meant to work: within 2 s (x-y) of a ridge or step, or 1.4 s of the
+// outline.
+bool near_feature(const SceneTruth& truth, const Eigen::Vector3d& world, double s) {
+    return truth.distance_to_feature(world) < kBand * s ||
+           truth.distance_to_outline(world) < 1.4 * s;
+}
+
+// On noisy scan lines the points enhancing inserts stay at ridges, steps and rims: the planes
+// around a feature point must confirm what its normals suggest.
+TEST_P(FeatureEnhance, InsertedPointsStayAtFeaturesOnNoisyScanLines) {
+    for (const char* name : {"hip", "l-shape"}) {
+        for (int seed = 1; seed <= 3; ++seed) {
+            SyntheticScene scene = scan_line_scene(name, seed);
+            const double s = scene.nominal_spacing;
+            const RefineReport report = refine_point_cloud(scene.cloud, RefineParams{}, backend());
+            ASSERT_TRUE(report.enhanced);
+            std::size_t inserted = 0, near = 0;
+            for (std::size_t i = 0; i < scene.cloud.size(); ++i) {
+                if (scene.cloud.labels[i] != PointLabel::kInsertedFeature) continue;
+                ++inserted;
+                if (near_feature(*scene.truth, scene.cloud.world(i), s)) ++near;
+            }
+            ASSERT_GT(inserted, 0u) << name << " seed " << seed;
+            EXPECT_GE(static_cast<double>(near), 0.85 * static_cast<double>(inserted))
+                << name << " seed " << seed << ": " << near << " of " << inserted;
+        }
+    }
+}
+
+// Enhancing places its points on the fitted faces, on their own side of the crease: the
+// points within 2 s of the hip roof's ridge and hips end no farther from the true surface, on
+// average, than after up-sampling.
+TEST_P(FeatureEnhance, RidgeStaysAsCloseToTheSurfaceOnNoisyScanLines) {
+    for (int seed = 1; seed <= 3; ++seed) {
+        SyntheticScene scene = scan_line_scene("hip", seed);
+        const double s = scene.nominal_spacing;
+        const RefineReport report = refine_point_cloud(scene.cloud, RefineParams{}, backend());
+        ASSERT_TRUE(report.enhanced);
+        double before = 0.0, after = 0.0;
+        std::size_t before_count = 0, after_count = 0;
+        for (std::size_t i = 0; i < scene.cloud.size(); ++i) {
+            const Eigen::Vector3d w = scene.cloud.world(i);
+            if (!(scene.truth->distance_to_feature(w) < kBand * s)) continue;
+            const double error = scene.truth->distance_to_surface(w);
+            after += error;
+            ++after_count;
+            if (scene.cloud.labels[i] == PointLabel::kInsertedFeature) continue;
+            before += error;
+            ++before_count;
+        }
+        ASSERT_GT(after_count, before_count) << "seed " << seed;
+        EXPECT_LE(after / static_cast<double>(after_count),
+                  before / static_cast<double>(before_count))
+            << "seed " << seed;
     }
 }
 

@@ -24,9 +24,11 @@ bool is_unit(const Eigen::Vector3d& v) {
     return v.allFinite() && std::abs(v.squaredNorm() - 1.0) < 1e-6;
 }
 
-SurfaceGapFiller::SurfaceGapFiller(InsertionState& state, const GapFillRule& params)
+SurfaceGapFiller::SurfaceGapFiller(InsertionState& state, const GapFillRule& params,
+                                   SurfacePlacement placement)
     : state_(state),
       params_(params),
+      placement_(std::move(placement)),
       projector_(state,
                  ProjectorParams{params.radius_max, params.radius_max / 2.0, params.sigma_g}) {}
 
@@ -89,12 +91,19 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
             centre + std::min(distance / 2.0, params_.radius) * (qp - centre) / distance;
         // The cheap test first: a base point already crowded is not worth projecting.
         if (state_.has_point_within(base, params_.min_separation)) continue;
-        const auto [along_p, along_q] =
-            projector_.surface_offsets(base, normal, state_.normals()[q.index]);
-        if (std::isnan(along_p) || std::abs(along_p) > magnitude_or_infinity(along_q)) continue;
-        const Eigen::Vector3d point = base + along_p * normal;
+        Eigen::Vector3d point, point_normal = normal;
+        if (placement_) {
+            if (!placement_(base, point, point_normal)) continue;
+        } else {
+            const auto [along_p, along_q] =
+                projector_.surface_offsets(base, normal, state_.normals()[q.index]);
+            if (std::isnan(along_p) || std::abs(along_p) > magnitude_or_infinity(along_q)) {
+                continue;
+            }
+            point = base + along_p * normal;
+        }
         if (state_.has_point_within(point, params_.min_separation)) continue;
-        state_.insert(point, normal, Eigen::Vector3d::Zero(), params_.label, -1, false);
+        state_.insert(point, point_normal, Eigen::Vector3d::Zero(), params_.label, -1, false);
         return true;
     }
     return false;

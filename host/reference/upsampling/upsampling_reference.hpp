@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "lidar_refine/point_cloud.hpp"
@@ -19,11 +20,20 @@ namespace lidar_refine::reference {
 /// Whether a normal or direction is usable: finite and of unit length within 1e-6.
 bool is_unit(const Eigen::Vector3d& v);
 
+/// Where an insertion lands, given its base point (on the segment from the visited point towards
+/// the end point): sets the inserted position and normal, or returns false to try the next end
+/// point.
+using SurfacePlacement = std::function<bool(const Eigen::Vector3d& base, Eigen::Vector3d& point,
+                                            Eigen::Vector3d& normal)>;
+
 /// algorithm.md 3.1 for one point: while its largest untried gap in N_radius (any label, tangent
 /// plane of its normal) exceeds theta_c, insert a point from the nearest acceptable end point.
 class SurfaceGapFiller {
   public:
-    SurfaceGapFiller(InsertionState& state, const GapFillRule& params);
+    /// Without `placement` the base point is moved onto the surface by the bilateral projector
+    /// (3.1); feature enhancing places its points on its own local surface model instead.
+    SurfaceGapFiller(InsertionState& state, const GapFillRule& params,
+                     SurfacePlacement placement = {});
     /// Fills the gaps of point `p`; adds to `counts`.
     void fill(std::size_t p, PassCounts& counts);
 
@@ -33,6 +43,7 @@ class SurfaceGapFiller {
 
     InsertionState& state_;
     GapFillRule params_;
+    SurfacePlacement placement_;
     BilateralProjector projector_;
     AngularGaps gaps_;
     std::vector<Neighbour> found_, inner_, shell_, nearby_;
