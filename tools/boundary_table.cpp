@@ -40,14 +40,8 @@ double farthest_outside(const lr::SceneTruth& truth, const lr::PointCloud& cloud
 }
 
 lr::SyntheticScene scene_of(const std::string& name, double scan_degrees, int seed) {
-    lr::SceneOptions options;
-    options.scanline_degrees = scan_degrees;
-    options.density = 25.0;
-    options.sampling = lr::Sampling::kScanlines;
-    options.noise_sigma = 0.25 / 5.0;  // 0.25 s at s = 0.2 m
-    options.holes = 2;
-    options.seed = static_cast<std::uint64_t>(seed);
-    return lr::make_scene(name, options);
+    return lr::make_scene(name,
+                          lr::aerial_scan_options(static_cast<std::uint64_t>(seed), scan_degrees));
 }
 
 // Input and output world positions of the original points labelled boundary in `cloud`.

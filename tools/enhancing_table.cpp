@@ -40,13 +40,7 @@ struct Row {
 };
 
 lr::SyntheticScene scene_of(const std::string& name, int seed) {
-    lr::SceneOptions options;
-    options.density = 25.0;
-    options.sampling = lr::Sampling::kScanlines;
-    options.noise_sigma = 0.25 / 5.0;  // 0.25 s at s = 0.2 m
-    options.holes = 2;
-    options.seed = static_cast<std::uint64_t>(seed);
-    return lr::make_scene(name, options);
+    return lr::make_scene(name, lr::aerial_scan_options(static_cast<std::uint64_t>(seed)));
 }
 
 // Mean distance to the surface of the points within the feature band; the up-sampled cloud

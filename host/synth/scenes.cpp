@@ -158,6 +158,17 @@ double bbox_diagonal(const std::vector<Roof>& roofs) {
 
 }  // namespace
 
+SceneOptions aerial_scan_options(std::uint64_t seed, double scan_degrees) {
+    SceneOptions options;
+    options.density = 25.0;
+    options.sampling = Sampling::kScanlines;
+    options.scanline_degrees = scan_degrees;
+    options.noise_sigma = 0.25 / std::sqrt(options.density);
+    options.holes = 2;
+    options.seed = seed;
+    return options;
+}
+
 void SceneOptions::validate() const {
     if (!std::isfinite(density) || density < 0.0 || density > kMaxDensity) {
         throw InvalidParameter("synth: density " + format_number(density) +

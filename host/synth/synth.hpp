@@ -98,6 +98,11 @@ struct SyntheticScene {
     double nominal_spacing = 0.0;  ///< metres, the spacing the sampler aimed for
 };
 
+/// The aerial setting the quality measurements use (docs/results.md, "Boundary error near the
+/// true outline"): scan lines `scan_degrees` off x at 25 points/m^2 (s = 0.2 m), Gaussian noise
+/// 0.25 s, two occlusion holes, the given seed.
+SceneOptions aerial_scan_options(std::uint64_t seed, double scan_degrees = 7.0);
+
 /// Names accepted by make_scene, with a one-line description each (sizes and defaults):
 /// two-blocks, square-hole, wedge, nonuniform-plane, gable, plane, hip, l-shape, round, tile.
 std::vector<std::pair<std::string, std::string>> scene_catalogue();

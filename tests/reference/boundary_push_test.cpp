@@ -79,14 +79,7 @@ struct OutlineScores {
 // input and smoothed positions; after the whole pipeline every boundary-labelled point within
 // 2 r.
 OutlineScores outline_scores(const std::string& name, double scan_degrees, std::uint64_t seed) {
-    SceneOptions options;
-    options.density = 25.0;
-    options.sampling = Sampling::kScanlines;
-    options.scanline_degrees = scan_degrees;
-    options.noise_sigma = 0.25 / 5.0;
-    options.holes = 2;
-    options.seed = seed;
-    const SyntheticScene scene = make_scene(name, options);
+    const SyntheticScene scene = make_scene(name, aerial_scan_options(seed, scan_degrees));
     const auto backend = make_reference_backend();
     PointCloud smoothed = scene.cloud;
     const RefineReport report =

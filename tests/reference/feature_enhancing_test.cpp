@@ -132,13 +132,7 @@ TEST_P(FeatureEnhance, BoundaryEnhancingInsertsOnTheOutline) {
 // Aerial scan lines (25 pts/m^2, s = 0.2 m), noise 0.25 s, two holes: the conditions under
 // which smoothed normals stray enough to open gaps anywhere.
 SyntheticScene scan_line_scene(const std::string& name, int seed) {
-    SceneOptions options;
-    options.density = 25.0;
-    options.sampling = Sampling::kScanlines;
-    options.noise_sigma = 0.25 * 0.2;
-    options.holes = 2;
-    options.seed = static_cast<std::uint64_t>(seed);
-    return make_scene(name, options);
+    return make_scene(name, aerial_scan_options(static_cast<std::uint64_t>(seed)));
 }
 
 // Where enhancing is meant to work: within 2 s (x-y) of a ridge or step, or 1.4 s of the
