@@ -24,6 +24,43 @@ namespace {
 // about 0).
 constexpr double kMinimumCentroidOffset = 0.15;
 
+// The boundary points in x-y (z ignored), to find another block's rim beside a point.
+struct BoundaryXy {
+    std::vector<std::size_t> indices;  // into the cloud
+    PointIndex index;                  // of their positions, SearchSpace::kXy
+};
+
+BoundaryXy boundary_xy_index(const PointCloud& cloud) {
+    std::vector<std::size_t> indices;
+    std::vector<Eigen::Vector3d> positions;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (!is_boundary(cloud.labels[i])) continue;
+        indices.push_back(i);
+        positions.push_back(cloud.positions[i]);
+    }
+    return {std::move(indices), PointIndex(positions, SearchSpace::kXy)};
+}
+
+// Whether another block's boundary lies just beyond b in x-y (within `reach` outward): the
+// ground around a building, the lower roof at a step. Those samples bracket the edge, and the
+// x-y part of 2.5, which averages over the boundary points of every block, has already put the
+// line between them; pushing it out would overshoot.
+bool bracketed(const PointCloud& cloud, std::size_t b, const Eigen::Vector3d& across, double reach,
+               const BoundaryXy& boundary_xy) {
+    const Eigen::Vector2d outward = across.head<2>();
+    if (!(outward.squaredNorm() > 1e-12)) return false;
+    const Eigen::Vector2d unit = outward.normalized();
+    thread_local std::vector<Neighbour> found;
+    boundary_xy.index.radius_search(cloud.positions[b], reach, found);
+    for (const Neighbour& q : found) {
+        const std::size_t i = boundary_xy.indices[q.index];
+        if (cloud.roof_blocks[i] == cloud.roof_blocks[b]) continue;
+        const Eigen::Vector2d d = (cloud.positions[i] - cloud.positions[b]).head<2>();
+        if (d.dot(unit) > 0.0) return true;
+    }
+    return false;
+}
+
 // The outward move of boundary point b, from the positions before any point moved.
 //
 // The gap comes from a square window of side R on the roof side of b's line (along the line
@@ -42,7 +79,8 @@ constexpr double kMinimumCentroidOffset = 0.15;
 Eigen::Vector3d outward_move(const PointCloud& cloud,
                              const std::vector<Eigen::Vector3d>& directions,
                              const BoundaryPushParams& params, std::size_t b,
-                             const PointIndex& index, std::vector<Neighbour>& found) {
+                             const PointIndex& index, const BoundaryXy& boundary_xy,
+                             std::vector<Neighbour>& found) {
     const Eigen::Vector3d& n = cloud.normals[b];
     const Eigen::Vector3d along_raw = directions[b] - directions[b].dot(n) * n;
     if (!(along_raw.squaredNorm() > 1e-12)) return Eigen::Vector3d::Zero();
@@ -67,7 +105,8 @@ Eigen::Vector3d outward_move(const PointCloud& cloud,
     const double centroid_offset = offset_sum / static_cast<double>(count);
     if (std::abs(centroid_offset) < kMinimumCentroidOffset * window) return Eigen::Vector3d::Zero();
     if (centroid_offset > 0.0) across = -across;  // the roof lies on the inner side
-    std::size_t in_window = 1;                    // b itself is on the line
+    if (bracketed(cloud, b, across, half, boundary_xy)) return Eigen::Vector3d::Zero();
+    std::size_t in_window = 1;              // b itself is on the line
     std::vector<double> line_offsets{0.0};  // across-line offsets of the window's boundary points
     for (const Neighbour& q : found) {
         if (q.index == b || cloud.roof_blocks[q.index] != block) continue;
@@ -107,13 +146,15 @@ std::size_t push_boundary_outward(PointCloud& cloud, const std::vector<Eigen::Ve
                          " directions for " + std::to_string(cloud.size()) + " points");
     }
     if (params.fraction == 0.0 || cloud.empty()) return 0;
+    if (std::none_of(cloud.labels.begin(), cloud.labels.end(), is_boundary)) return 0;
     const PointIndex index(cloud.positions, SearchSpace::k3d);
+    const BoundaryXy boundary_xy = boundary_xy_index(cloud);
     std::vector<Eigen::Vector3d> moves(cloud.size(), Eigen::Vector3d::Zero());
     parallel_for_chunks(cloud.size(), [&](std::size_t begin, std::size_t end) {
         std::vector<Neighbour> found;
         for (std::size_t i = begin; i < end; ++i) {
             if (is_boundary(cloud.labels[i]))
-                moves[i] = outward_move(cloud, directions, params, i, index, found);
+                moves[i] = outward_move(cloud, directions, params, i, index, boundary_xy, found);
         }
     });
     // Jacobi: every move was measured on the positions before the first one was applied.
