@@ -144,16 +144,16 @@ def detect_boundary(xyz: Any, normals: Any = None, backend: str = "auto",
 def synth(scene: str, *, density: Optional[float] = None, sampling: Optional[str] = None,
           noise: Optional[float] = None, seed: Optional[int] = None, keep: Optional[float] = None,
           holes: Optional[int] = None, offset: Optional[Iterable[float]] = None,
-          points: Optional[int] = None) -> Dict[str, Any]:
-    """A synthetic scene of `lidar-refine synth` (plane, gable, hip, l-shape, wedge, two-blocks,
-    square-hole, nonuniform-plane, tile) with the same options: density (points / m^2),
-    sampling (grid, jitter, random, scanlines), noise (m), seed, keep (fraction), holes,
-    offset (x, y, z metres), points (tile size). Returns a dict: xyz ((n, 3) metres),
+          points: Optional[int] = None, scan_degrees: Optional[float] = None) -> Dict[str, Any]:
+    """A synthetic scene of `lidar-refine synth` (plane, gable, hip, l-shape, round, wedge,
+    two-blocks, square-hole, nonuniform-plane, tile) with the same options: density
+    (points / m^2), sampling (grid, jitter, random, scanlines), noise (m), seed, keep (fraction),
+    holes, offset (x, y, z metres), points (tile size), scan_degrees (scan-line angle off x). Returns a dict: xyz ((n, 3) metres),
     classification ((n,) uint8: 6 roof, 2 ground), name, nominal_spacing (m)."""
     flags: List[str] = []
     for flag, value in (("--density", density), ("--sampling", sampling), ("--noise", noise),
                         ("--seed", seed), ("--keep", keep), ("--holes", holes),
-                        ("--points", points)):
+                        ("--points", points), ("--scan-degrees", scan_degrees)):
         if value is not None:
             flags += [flag, str(value)]
     if offset is not None:

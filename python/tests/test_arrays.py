@@ -88,10 +88,16 @@ def test_parameters_are_the_command_lines_with_its_messages(gable, cli, tmp_path
         lr.refine(xyz, max_memory=1e-6)
     forced = lr.refine(xyz, steps="smooth", backend="serial", spacing=150.0, force=True)
     assert forced.report["spacing_m"] == 150.0
-    # Parameters take effect: fewer passes move the points less far from the input.
-    one = lr.refine(xyz, steps="smooth", backend="serial", normal_iterations=1, position_iterations=1)
-    eight = lr.refine(xyz, steps="smooth", backend="serial")
-    assert np.abs(one.xyz - xyz).mean() < np.abs(eight.xyz - xyz).mean()
+    # Parameters take effect: fewer passes move the points less far from the input (with noise:
+    # on the clean gable smoothing leaves the faces where they are).
+    noisy = lr.synth("gable", seed=3, noise=0.1)["xyz"]
+    one = lr.refine(noisy, steps="smooth", backend="serial", normal_iterations=1,
+                    position_iterations=1)
+    eight = lr.refine(noisy, steps="smooth", backend="serial")
+    assert np.abs(one.xyz - noisy).mean() < np.abs(eight.xyz - noisy).mean()
+    assert lr.synth("gable", sampling="scanlines", scan_degrees=45.0, seed=3)["xyz"].shape[0] > 0
+    with pytest.raises(lr.ParameterError, match="scanline_degrees"):
+        lr.synth("gable", sampling="scanlines", scan_degrees=95.0)
     assert one.report["parameters"]["position_iterations"] == 1
 
 
