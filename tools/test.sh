@@ -2,7 +2,9 @@
 # Installs what is missing, builds everything with warnings as errors and runs the whole test
 # suite with ctest. `--sanitize` builds with AddressSanitizer and UndefinedBehaviorSanitizer into
 # build-asan and runs every test but the OpenCL ones (PoCL is unreliable under ASan: the opencl
-# label, and the backend-parametrised stage tests whose instance name says opencl) and the
+# label, the backend-parametrised stage tests whose instance name says opencl, and the batch test
+# that runs two jobs on one PoCL device, where LeakSanitizer's exit-time tracer crashed with
+# signal 11 while PoCL's threads ran and turned the run's exit status into 1) and the
 # installed-package test. `--without-opencl` builds the serial library alone into
 # build-no-opencl (LIDAR_REFINE_WITH_OPENCL=OFF) and runs its suite.
 #
@@ -20,7 +22,7 @@ if [ "${1:-}" = "--sanitize" ]; then
         -DLIDAR_REFINE_BUILD_TOOLS=OFF
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
         ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$jobs" \
-        -LE "opencl|slow|install" -E "opencl"
+        -LE "opencl|slow|install" -E "opencl|TwoJobsShareTheDevice"
 elif [ "${1:-}" = "--without-opencl" ]; then
     BUILD_DIR=build-no-opencl bash tools/build.sh -DLIDAR_REFINE_WERROR=ON \
         -DLIDAR_REFINE_WITH_OPENCL=OFF -DLIDAR_REFINE_BUILD_TESTS=ON \
