@@ -46,11 +46,10 @@ BoundaryXy boundary_xy_index(const PointCloud& cloud) {
 // x-y part of 2.5, which averages over the boundary points of every block, has already put the
 // line between them; pushing it out would overshoot.
 bool bracketed(const PointCloud& cloud, std::size_t b, const Eigen::Vector3d& across, double reach,
-               const BoundaryXy& boundary_xy) {
+               const BoundaryXy& boundary_xy, std::vector<Neighbour>& found) {
     const Eigen::Vector2d outward = across.head<2>();
     if (!(outward.squaredNorm() > 1e-12)) return false;
     const Eigen::Vector2d unit = outward.normalized();
-    thread_local std::vector<Neighbour> found;
     boundary_xy.index.radius_search(cloud.positions[b], reach, found);
     for (const Neighbour& q : found) {
         const std::size_t i = boundary_xy.indices[q.index];
@@ -80,7 +79,7 @@ Eigen::Vector3d outward_move(const PointCloud& cloud,
                              const std::vector<Eigen::Vector3d>& directions,
                              const BoundaryPushParams& params, std::size_t b,
                              const PointIndex& index, const BoundaryXy& boundary_xy,
-                             std::vector<Neighbour>& found) {
+                             std::vector<Neighbour>& found, std::vector<Neighbour>& beside) {
     const Eigen::Vector3d& n = cloud.normals[b];
     const Eigen::Vector3d along_raw = directions[b] - directions[b].dot(n) * n;
     if (!(along_raw.squaredNorm() > 1e-12)) return Eigen::Vector3d::Zero();
@@ -105,7 +104,7 @@ Eigen::Vector3d outward_move(const PointCloud& cloud,
     const double centroid_offset = offset_sum / static_cast<double>(count);
     if (std::abs(centroid_offset) < kMinimumCentroidOffset * window) return Eigen::Vector3d::Zero();
     if (centroid_offset > 0.0) across = -across;  // the roof lies on the inner side
-    if (bracketed(cloud, b, across, half, boundary_xy)) return Eigen::Vector3d::Zero();
+    if (bracketed(cloud, b, across, half, boundary_xy, beside)) return Eigen::Vector3d::Zero();
     std::size_t in_window = 1;              // b itself is on the line
     std::vector<double> line_offsets{0.0};  // across-line offsets of the window's boundary points
     for (const Neighbour& q : found) {
@@ -151,10 +150,11 @@ std::size_t push_boundary_outward(PointCloud& cloud, const std::vector<Eigen::Ve
     const BoundaryXy boundary_xy = boundary_xy_index(cloud);
     std::vector<Eigen::Vector3d> moves(cloud.size(), Eigen::Vector3d::Zero());
     parallel_for_chunks(cloud.size(), [&](std::size_t begin, std::size_t end) {
-        std::vector<Neighbour> found;
+        std::vector<Neighbour> found, beside;
         for (std::size_t i = begin; i < end; ++i) {
             if (is_boundary(cloud.labels[i]))
-                moves[i] = outward_move(cloud, directions, params, i, index, boundary_xy, found);
+                moves[i] =
+                    outward_move(cloud, directions, params, i, index, boundary_xy, found, beside);
         }
     });
     // Jacobi: every move was measured on the positions before the first one was applied.
