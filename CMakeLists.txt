@@ -30,6 +30,8 @@ find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 # libpng writes the pictures of `lidar-refine render`.
 find_package(PNG REQUIRED)
+# nlohmann/json reads and writes the tile manifests.
+find_package(nlohmann_json 3.10 REQUIRED)
 if(LIDAR_REFINE_WITH_OPENCL)
     find_package(OpenCL REQUIRED)
 endif()

@@ -34,7 +34,7 @@ set(reference_sources
     reference/upsampling/interior_upsampling_reference.cpp)
 set(io_sources
     io/atomic_file.cpp io/io.cpp io/las.cpp io/las_extra_bytes.cpp io/las_header.cpp
-    io/las_layout.cpp io/ply.cpp io/ply_body.cpp io/ply_header.cpp io/text_io.cpp io/xyz.cpp)
+    io/las_layout.cpp io/las_stream.cpp io/ply.cpp io/ply_body.cpp io/ply_header.cpp io/text_io.cpp io/xyz.cpp)
 # Device descriptions and the choice of --backend auto: in every build.
 set(backend_choice_sources opencl/backend_choice.cpp)
 set(opencl_sources
@@ -110,6 +110,11 @@ set(render_sources
     render/picture.cpp render/png_writer.cpp render/point_colours.cpp render/splat_renderer.cpp
     render/surface_normals.cpp)
 
+# Tiles with a halo, their manifest and the merge (`tile`, `merge`, `refine --tiled`).
+set(tiles_sources
+    tiles/tile_grid.cpp tiles/tile_manifest.cpp tiles/tile_merge.cpp tiles/tile_reach.cpp
+    tiles/tiling.cpp)
+
 # The command line: its commands as a library (the tests reach the class selection), and main.
 add_library(lidar_refine_cli STATIC
     cli/arguments.cpp cli/batch_options.cpp cli/batch_outcome.cpp cli/batch_plan.cpp
@@ -119,10 +124,12 @@ add_library(lidar_refine_cli STATIC
     cli/stage_comparison.cpp cli/stage_validation.cpp cli/validation_report.cpp
     cli/refine_file.cpp cli/refine_job.cpp cli/refine_report.cpp cli/run_command_line.cpp cli/usage.cpp
     cli/warning_context.cpp
+    cli/command_merge.cpp cli/command_tile.cpp cli/tile_parameters.cpp cli/tiled_refine.cpp
+    ${tiles_sources}
     ${render_sources})
 target_include_directories(lidar_refine_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lidar_refine_cli PUBLIC lidar_refine::lidar_refine lidar_refine::synth
-                      PRIVATE PNG::PNG)
+                      PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
 lidar_refine_set_warnings(lidar_refine_cli)
 add_executable(lidar-refine cli/main.cpp)
 target_link_libraries(lidar-refine PRIVATE lidar_refine_cli)

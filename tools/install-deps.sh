@@ -7,7 +7,7 @@ packages=(
     cmake g++ make clang clang-format
     libeigen3-dev libnanoflann-dev
     ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-    libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+    libgtest-dev libgmock-dev libbenchmark-dev libpng-dev nlohmann-json3-dev
     python3 python3-pip python3-venv
 )
 

@@ -15,6 +15,7 @@
 #include "cli/batch_run.hpp"
 #include "cli/commands.hpp"
 #include "cli/refine_file.hpp"
+#include "cli/tiled_refine.hpp"
 #include "lidar_refine/io.hpp"
 
 namespace lidar_refine::cli {
@@ -47,8 +48,11 @@ ProgressSink make_progress(bool quiet) {
 int run_refine(const std::vector<std::string>& args) {
     RefineCommandOptions options;
     BatchOptions batch;
-    auto table = refine_option_table(options);
+    TiledOptions tiled;
+    GivenFlags given;
+    auto table = recording(refine_option_table(options), given);
     const auto batch_table = batch_option_table(batch);
+    const auto tiled_table = tiled_option_table(tiled);
     const bool markdown = std::find(args.begin(), args.end(), "--help-markdown") != args.end();
     if (markdown || has_help_flag(args)) {
         if (markdown) {
@@ -57,14 +61,35 @@ int run_refine(const std::vector<std::string>& args) {
             std::printf(
                 "usage: lidar-refine refine INPUT OUTPUT [options]\n"
                 "       lidar-refine refine INPUT... --output-dir DIR [options]\n"
-                "\noptions:\n%s\nbatch options (INPUT: files or folders):\n%s",
-                format_option_help(table).c_str(), format_option_help(batch_table).c_str());
+                "       lidar-refine refine INPUT.las... OUTPUT.las --tiled [options]\n"
+                "       lidar-refine refine --manifest MANIFEST [--tile NAME]... [options]\n"
+                "\noptions:\n%s\nbatch options (INPUT: files or folders):\n%s"
+                "\ntile options (lidar-refine tile --help; docs/scaling.md):\n%s",
+                format_option_help(table).c_str(), format_option_help(batch_table).c_str(),
+                format_option_help(tiled_table).c_str());
         }
         return 0;
     }
     table.insert(table.end(), batch_table.begin(), batch_table.end());
+    table.insert(table.end(), tiled_table.begin(), tiled_table.end());
     const auto positional = parse_arguments(args, table, "refine");
     const CheckedRefineOptions checked = check_refine_options(options);
+    if (!tiled.manifest.empty()) {
+        if (!positional.empty()) {
+            throw UsageError(
+                "refine --manifest: takes no INPUT or OUTPUT (the manifest names "
+                "them), got '" +
+                positional.front() + "'");
+        }
+        return run_refine_manifest(tiled, options, given, batch);
+    }
+    if (tiled.tiled) return run_refine_tiled(positional, tiled, options, given, batch);
+    if (tiled.active() || tiled.tile_size != 0.0 || tiled.halo >= 0.0 || !tiled.work_dir.empty() ||
+        tiled.keep_tiles || !tiled.tiles.empty()) {
+        throw UsageError(
+            "refine: --tile-size, --halo, --work-dir, --keep-tiles and --tile "
+            "belong to --tiled or --manifest");
+    }
     if (batch.is_batch()) {
         const std::vector<BatchFile> files = plan_batch(positional, batch);
         if (!options.report_path.empty()) check_output_writable(options.report_path);

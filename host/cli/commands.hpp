@@ -23,6 +23,8 @@ int run_devices(const std::vector<std::string>& args);
 int run_bench(const std::vector<std::string>& args);
 int run_validate(const std::vector<std::string>& args);
 int run_render(const std::vector<std::string>& args);
+int run_tile(const std::vector<std::string>& args);
+int run_merge(const std::vector<std::string>& args);
 
 /// Runs `arguments` (the command name first, as after the program name on a command line):
 /// prints errors on stderr and returns the exit status (0, 1 or 2).

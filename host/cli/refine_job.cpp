@@ -101,12 +101,37 @@ PointCloud as_merged_whole(PointCloud refined, const Eigen::Vector3d& input_orig
     return refined;
 }
 
+// Whether `checked` selects no point of `input` and says to pass such a cloud through.
+bool passes_through(const PointCloud& input, const CheckedRefineOptions& checked) {
+    if (!checked.unselected_passes_through || !checked.classes_given || checked.classes.empty()) {
+        return false;
+    }
+    const std::vector<std::size_t> counts = count_classes(input);
+    for (const std::uint8_t c : checked.classes) {
+        if (counts[c] > 0) return false;
+    }
+    return true;
+}
+
+// What merge_refined gives the unselected points of a refined cloud, for every point.
+PointCloud unrefined_whole(PointCloud input, RefineRun& run) {
+    const std::size_t n = input.original_count;
+    if (input.normals.size() != n) input.normals.assign(n, Eigen::Vector3d::UnitZ());
+    input.labels.assign(n, PointLabel::kInterior);
+    input.roof_blocks.clear();
+    run.input_points = n;
+    run.selected_points = 0;
+    run.output_points = n;
+    return input;
+}
+
 }  // namespace
 
 PointCloud refine_selected_points(const PointCloud& input, const RefineCommandOptions& options,
                                   const CheckedRefineOptions& checked, const ProgressSink& progress,
                                   RefineRun& run) {
     require_points(input, run);
+    if (passes_through(input, checked)) return unrefined_whole(input, run);
     const auto selected = select_points_by_class(input, checked.classes, checked.classes_given);
     PointCloud work = select_points(input, selected);
     run.input_points = input.size();
@@ -121,6 +146,7 @@ PointCloud refine_selected_points(PointCloud&& input, const RefineCommandOptions
                                   const CheckedRefineOptions& checked, const ProgressSink& progress,
                                   RefineRun& run) {
     require_points(input, run);
+    if (passes_through(input, checked)) return unrefined_whole(std::move(input), run);
     std::vector<std::uint32_t> selected =
         select_points_by_class(input, checked.classes, checked.classes_given);
     if (selected.size() != input.size()) {

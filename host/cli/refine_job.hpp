@@ -22,6 +22,10 @@ struct CheckedRefineOptions {
     RefineSteps steps;
     std::vector<std::uint8_t> classes;  ///< empty: every point, or the default rule
     bool classes_given = false;
+    /// A cloud with no point of the given classes comes out unrefined (every point kept, normal
+    /// up, label interior, as an unselected point of any run) instead of an InputError: a tile
+    /// with no building point in it (`refine --manifest`).
+    bool unselected_passes_through = false;
 };
 
 /// Parses --steps, validates the parameters and parses --classes. Throws UsageError or

@@ -30,6 +30,8 @@ int dispatch(const std::string& command, const std::vector<std::string>& args) {
     if (command == "bench") return run_bench(args);
     if (command == "validate") return run_validate(args);
     if (command == "render") return run_render(args);
+    if (command == "tile") return run_tile(args);
+    if (command == "merge") return run_merge(args);
     if (command == "--version" || command == "version") {
         std::printf("lidar-refine %s\n", kVersion);
         return 0;

@@ -14,6 +14,8 @@ void print_usage(std::FILE* out) {
         "\n"
         "commands:\n"
         "  refine INPUT OUTPUT   smooth, up-sample and enhance a cloud (.las .ply .xyz)\n"
+        "  tile INPUT... --output-dir DIR  cut LAS inputs into tiles with a halo + manifest\n"
+        "  merge MANIFEST OUT.las  join refined tiles (refine --manifest) into one file\n"
         "  info INPUT            format, counts, bounds, spacing, classes, CRS\n"
         "  synth SCENE OUTPUT    write a synthetic scene with analytic ground truth\n"
         "  eval SCENE CLOUD      JSON metrics of CLOUD against SCENE's truth\n"

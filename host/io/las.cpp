@@ -5,9 +5,6 @@
 // replaces X/Y/Z; header counts, by-return counts and bounds are recomputed. The point block
 // is read and written in bulk: disk speed, not per-point calls, bounds the time.
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/las_bytes.hpp"
 #include "io/las_format.hpp"
+#include "io/las_stream.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/log.hpp"
@@ -27,108 +25,6 @@ namespace {
 using namespace las;
 
 std::string where(const std::string& path) { return "las: '" + path + "': "; }
-
-// A read-only file with positioned bulk reads.
-class InputFile {
-  public:
-    explicit InputFile(const std::string& path) : path_(path) {
-        file_ = std::fopen(path.c_str(), "rb");
-        if (!file_) throw IoError("las: cannot open '" + path + "': " + std::strerror(errno));
-        struct stat info {};
-        if (::fstat(::fileno(file_), &info) != 0 || !S_ISREG(info.st_mode)) {
-            std::fclose(file_);
-            throw IoError("las: '" + path + "' is not a regular file");
-        }
-        size_ = static_cast<std::uint64_t>(info.st_size);
-    }
-    ~InputFile() { std::fclose(file_); }
-    InputFile(const InputFile&) = delete;
-    InputFile& operator=(const InputFile&) = delete;
-
-    std::uint64_t size() const { return size_; }
-
-    void read(std::uint64_t offset, std::size_t count, std::uint8_t* out) {
-        if (count == 0) return;
-        if (::fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0 ||
-            std::fread(out, 1, count, file_) != count) {
-            throw IoError(where(path_) + "read of " + std::to_string(count) + " bytes at " +
-                          std::to_string(offset) + " failed");
-        }
-    }
-    std::vector<std::uint8_t> read(std::uint64_t offset, std::size_t count) {
-        std::vector<std::uint8_t> bytes(count);
-        read(offset, count, bytes.data());
-        return bytes;
-    }
-
-  private:
-    std::string path_;
-    std::FILE* file_ = nullptr;
-    std::uint64_t size_ = 0;
-};
-
-void check_point_block(const LasHeader& h, std::uint64_t file_size, const std::string& path) {
-    const std::uint64_t available = file_size - h.point_data_offset;
-    if (h.point_count > available / h.record_length) {
-        const long double expected = static_cast<long double>(h.point_count) * h.record_length;
-        throw IoError(where(path) + "point count " + std::to_string(h.point_count) +
-                      " exceeds file size (expected " +
-                      std::to_string(static_cast<unsigned long long>(
-                          std::min<long double>(expected, 1.8e19L))) +
-                      " bytes of " + std::to_string(h.record_length) + "-byte records from byte " +
-                      std::to_string(h.point_data_offset) + ", got " + std::to_string(available) +
-                      ")");
-    }
-    if (h.point_count > std::numeric_limits<std::uint32_t>::max()) {
-        throw IoError(where(path) + std::to_string(h.point_count) +
-                      " points exceed the 4294967295 lidar-refine can index");
-    }
-}
-
-void read_evlrs(InputFile& file, std::uint64_t points_end, const std::string& path,
-                LasSourceFormat& source) {
-    const LasHeader& h = source.header;
-    if (h.evlr_count == 0) {
-        if (file.size() > points_end) {
-            log_warning(where(path) + std::to_string(file.size() - points_end) +
-                        " bytes after the point data belong to no EVLR; they are not carried");
-        }
-        return;
-    }
-    if (h.first_evlr < points_end) {
-        throw IoError(where(path) + "first EVLR at byte " + std::to_string(h.first_evlr) +
-                      " overlaps the point data (which ends at byte " + std::to_string(points_end) +
-                      ")");
-    }
-    std::uint64_t pos = h.first_evlr;
-    for (std::uint32_t k = 0; k < h.evlr_count; ++k) {
-        const auto truncated = [&] {
-            return IoError(where(path) + "truncated EVLR " + std::to_string(k + 1) + " of " +
-                           std::to_string(h.evlr_count) + " at byte " + std::to_string(pos) +
-                           " (file has " + std::to_string(file.size()) + " bytes)");
-        };
-        if (pos > file.size() || file.size() - pos < kEvlrHeaderSize) throw truncated();
-        LasVariableRecord record;
-        record.header = file.read(pos, kEvlrHeaderSize);
-        const std::uint64_t length = load_u64(record.header.data() + 20);
-        if (length > file.size() - pos - kEvlrHeaderSize) throw truncated();
-        if (pos == h.waveform_start) source.waveform_evlr = static_cast<int>(k);
-        record.payload = file.read(pos + kEvlrHeaderSize, static_cast<std::size_t>(length));
-        pos += kEvlrHeaderSize + length;
-        source.evlrs.push_back(std::move(record));
-    }
-}
-
-void read_extra_fields(const std::string& path, LasSourceFormat& source) {
-    const int in_vlrs = find_extra_bytes_record(source.vlrs);
-    const int in_evlrs = find_extra_bytes_record(source.evlrs);
-    const LasVariableRecord* record = nullptr;
-    if (in_vlrs >= 0) record = &source.vlrs[in_vlrs];
-    if (!record && in_evlrs >= 0) record = &source.evlrs[in_evlrs];
-    if (!record) return;
-    source.extra_fields = parse_extra_bytes(record->payload, source.header.point_format,
-                                            source.header.record_length, path);
-}
 
 // NormalX/Y/Z and label are the fields lidar-refine writes; reading them back lets a second
 // run start from the first run's normals and labels. Fields of those names that hold something
@@ -179,14 +75,13 @@ PointCloud make_cloud(const LasSourceFormat& source, std::shared_ptr<SourceRecor
     std::vector<Eigen::Vector3d> world(n);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint8_t* rec = records->record(i);
-        for (int a = 0; a < 3; ++a) world[i][a] = load_i32(rec + 4 * a) * h.scale[a] + h.offset[a];
+        world[i] = record_position(h, rec);
     }
     PointCloud cloud = make_point_cloud(std::move(world));
     cloud.classification.resize(n);
-    const bool extended = is_extended_format(h.point_format);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint8_t* rec = records->record(i);
-        cloud.classification[i] = extended ? rec[16] : static_cast<std::uint8_t>(rec[15] & 0x1F);
+        cloud.classification[i] = record_class(h.point_format, rec);
     }
     read_normals(source, *records, path, cloud);
     read_labels(source, *records, path, cloud);
@@ -200,28 +95,12 @@ PointCloud make_cloud(const LasSourceFormat& source, std::shared_ptr<SourceRecor
 
 PointCloud read_las(const std::string& path) {
     InputFile file(path);
-    auto source = std::make_shared<LasSourceFormat>();
-    const auto prefix = file.read(
-        0, static_cast<std::size_t>(std::min<std::uint64_t>(file.size(), standard_header_size(4))));
-    source->header = parse_header(prefix, file.size(), path);
+    std::shared_ptr<LasSourceFormat> source = read_source_format(file, path);
     const LasHeader& h = source->header;
-    const auto head = file.read(
-        0, static_cast<std::size_t>(std::min<std::uint64_t>(file.size(), h.point_data_offset)));
-    source->header_bytes.assign(head.begin(), head.begin() + h.header_size);
-    parse_vlrs(head, file.size(), path, *source);
-    check_point_block(h, file.size(), path);
-
     auto records = std::make_shared<SourceRecords>();
     records->record_size = h.record_length;
     records->bytes =
         file.read(h.point_data_offset, static_cast<std::size_t>(h.point_count * h.record_length));
-    const std::uint64_t points_end = h.point_data_offset + records->bytes.size();
-    if (h.version_minor >= 4) {
-        read_evlrs(file, points_end, path, *source);
-    } else {
-        source->trailing = file.read(points_end, file.size() - points_end);
-    }
-    read_extra_fields(path, *source);
     records->format = source;
     return make_cloud(*source, std::move(records), path);
 }
