@@ -51,10 +51,10 @@ function(lidar_refine_test path)
 endfunction()
 
 foreach(name IN ITEMS discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
-                      point_cloud progress_meter render shared_lists synth synth_truth)
+                      point_cloud progress_meter render shared_lists synth synth_truth tile_grid)
     lidar_refine_test(unit/${name}_test)
 endforeach()
-foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data ply xyz)
+foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data las_stream ply xyz)
     lidar_refine_test(io/${name}_test)
 endforeach()
 foreach(name IN ITEMS boundary_detection boundary_position_smoothing boundary_upsampling
@@ -68,6 +68,7 @@ lidar_refine_test(cli/cli_test)
 lidar_refine_test(cli/batch_cli_test)
 lidar_refine_test(cli/validate_cli_test)
 lidar_refine_test(cli/render_cli_test)
+lidar_refine_test(cli/tile_cli_test)
 # The render test reads the PNGs back with libpng.
 target_link_libraries(render_cli_test PRIVATE PNG::PNG)
 if(LIDAR_REFINE_WITH_OPENCL)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lidar_refine/error.hpp"
+#include "tiles/tile_manifest.hpp"
 
 namespace lidar_refine::tiles {
 
@@ -14,12 +15,12 @@ double TileBox::inside_distance(double x, double y) const {
 TileGrid::TileGrid(double size, double halo, Eigen::Vector2d origin)
     : size_(size), halo_(halo), origin_(std::move(origin)) {
     if (!(size > 0.0) || !std::isfinite(size)) {
-        throw InvalidParameter("tile: --size " + std::to_string(size) +
+        throw InvalidParameter("tile: --size " + exact_number(size) +
                                " m is not a positive length");
     }
     if (!(halo >= 0.0) || halo > size) {
-        throw InvalidParameter("tile: --halo " + std::to_string(halo) +
-                               " m must lie in [0, --size] (" + std::to_string(size) + " m)");
+        throw InvalidParameter("tile: --halo " + exact_number(halo) +
+                               " m must lie in [0, --size] (" + exact_number(size) + " m)");
     }
     if (!origin_.allFinite()) throw InvalidParameter("tile: the grid origin is not finite");
 }

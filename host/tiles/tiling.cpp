@@ -306,13 +306,13 @@ TileManifest tile_inputs(const TilingRequest& request) {
     m.reach = pipeline_reach(resolved, request.steps);
     m.halo = request.halo >= 0.0 ? request.halo : std::ceil(m.reach * 10.0) / 10.0;
     m.size = request.size > 0.0 ? request.size : default_size(survey, m.halo);
+    const TileGrid grid = m.grid();  // size and halo checked before the warning
     if (m.halo < m.reach) {
         log_warning("tile: --halo " + exact_number(m.halo) + " m is less than the " +
                     exact_number(std::ceil(m.reach * 10.0) / 10.0) +
                     " m the pipeline reaches with these parameters: points near the tile edges " +
                     "will differ from an untiled run (the default halo is safe)");
     }
-    const TileGrid grid = m.grid();
     m.refine_arguments = request.parameters;
     m.refine_arguments.insert(m.refine_arguments.end(), {"--spacing", exact_number(m.spacing),
                                                          "--force", "--classes", m.classes});
