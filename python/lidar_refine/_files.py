@@ -60,7 +60,11 @@ def _library_output(target: str, folder: str) -> str:
 
 
 def _flags_with_values() -> Dict[str, int]:
-    return {flag: len(values) for flag, values, _ in _core.refine_flags()}
+    # refine's options for tiles are not in refine_flags(), and take a value too.
+    takes = {"--tile-size": 1, "--halo": 1, "--work-dir": 1, "--manifest": 1, "--tile": 1,
+             "--jobs": 1}
+    takes.update({flag: len(values) for flag, values, _ in _core.refine_flags()})
+    return takes
 
 
 def _positions(args: Sequence[str], takes: Dict[str, int]) -> List[int]:
@@ -103,8 +107,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return _core.run_command_line(args)
     takes = _flags_with_values() if args[0] == "refine" else {}
     positions = _positions(args[1:], takes)
-    laz_inputs = [p for p in positions[:1] if is_laz(args[1 + p])]
-    laz_outputs = [p for p in positions[1:2] if args[0] != "info" and is_laz(args[1 + p])]
+    tiled = args[0] == "refine" and "--tiled" in args  # INPUT... OUTPUT
+    inputs, outputs = (positions[:-1], positions[-1:]) if tiled else (positions[:1], positions[1:2])
+    laz_inputs = [p for p in inputs if is_laz(args[1 + p])]
+    laz_outputs = [p for p in outputs if args[0] != "info" and is_laz(args[1 + p])]
     if not laz_inputs and not laz_outputs:
         return _core.run_command_line(args)
     try:
