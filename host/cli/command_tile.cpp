@@ -29,7 +29,7 @@ std::vector<OptionSpec> tile_option_table(TileCommandOptions& o) {
          store_string(o.output_dir)},
         {"--size",
          {"METRES"},
-         "side of a tile's core (default: about 1,000,000 points a tile at the inputs' density, "
+         "side of a tile's core (default: about 2,000,000 points a tile at the inputs' density, "
          "a multiple of 10 m)",
          store_double(o.size, "--size")},
         {"--halo",

@@ -74,6 +74,13 @@ bool same_request(const tiles::TileManifest& m, const tiles::TilingRequest& requ
     if (request.params.spacing.spacing > 0.0 && request.params.spacing.spacing != m.spacing) {
         return false;
     }
+    if (request.classes_given) {
+        std::string classes;
+        for (const std::uint8_t c : request.classes) {
+            classes += (classes.empty() ? "" : ",") + std::to_string(c);
+        }
+        if ((classes.empty() ? "all" : classes) != m.classes) return false;
+    }
     return true;
 }
 

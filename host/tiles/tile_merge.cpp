@@ -1,7 +1,9 @@
 #include "tiles/tile_merge.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -68,6 +70,48 @@ std::string refine_hint(const TileEntry& tile) {
     return " (lidar-refine refine --manifest MANIFEST --tile " + tile.name + " makes it)";
 }
 
+// Compares the original points of a refined tile with its tile, record by record, on the bytes
+// every point format has after X, Y, Z and no refinement changes (intensity, returns, flags,
+// class, scan angle, user data, point source: 12 to 20): a refined file of another tile or
+// another tiling is an error, not a silently wrong merge. Skipped when the tile file is gone
+// (a user may delete tiles once refined).
+class OriginalsCheck {
+  public:
+    OriginalsCheck(const std::string& tile_path, const std::string& refined_path,
+                   const TileEntry& tile)
+        : refined_path_(refined_path), tile_(tile) {
+        if (!std::filesystem::exists(tile_path)) return;
+        reader_ = std::make_unique<las::LasRecordReader>(tile_path);
+    }
+
+    void next(const std::uint8_t* refined_record) {
+        if (!reader_) return;
+        if (at_ == count_) {
+            count_ = reader_->read(kBlock, block_);
+            at_ = 0;
+            if (count_ == 0) throw mismatch();
+        }
+        const std::uint8_t* own = block_.data() + at_ * reader_->record_length();
+        if (std::memcmp(own + 12, refined_record + 12, 8) != 0) throw mismatch();
+        ++at_;
+    }
+
+  private:
+    static constexpr std::size_t kBlock = std::size_t{1} << 16;
+
+    InputError mismatch() const {
+        return InputError("merge: '" + refined_path_ + "' is not a refined copy of tile " +
+                          tile_.name + " (its points are not the tile's)" + refine_hint(tile_));
+    }
+
+    std::string refined_path_;
+    const TileEntry& tile_;
+    std::unique_ptr<las::LasRecordReader> reader_;
+    std::vector<std::uint8_t> block_;
+    std::size_t count_ = 0;
+    std::size_t at_ = 0;
+};
+
 }  // namespace
 
 MergeSummary merge_tiles(const TileManifest& manifest, const std::string& folder,
@@ -111,12 +155,14 @@ MergeSummary merge_tiles(const TileManifest& manifest, const std::string& folder
                              " points, fewer than the " + std::to_string(originals) +
                              " of its tile: it is not a refined copy of it" + refine_hint(tile));
         }
+        OriginalsCheck originals_check(resolve_in(folder, tile.file), path, tile);
         const las::ExtraBytesField* label = las::find_field(own.extra_fields, "label");
         const std::size_t length = reader.record_length();
         std::uint64_t index = 0;
         while (const std::size_t count = reader.read(kBlockPoints, block)) {
             for (std::size_t i = 0; i < count; ++i, ++index) {
                 const std::uint8_t* record = block.data() + i * length;
+                if (index < originals) originals_check.next(record);
                 if (index < tile.core_points) {
                     writer->write(record, 1);
                     ++summary.original_points;

@@ -263,6 +263,14 @@ TileManifest tile_inputs(const TilingRequest& request) {
                              "into LAS)");
         }
     }
+    for (std::size_t i = 0; i < request.inputs.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            if (fs::absolute(request.inputs[i]) == fs::absolute(request.inputs[j])) {
+                throw InputError("tile: '" + request.inputs[i] +
+                                 "' is given twice: its points would be in the tiles twice");
+            }
+        }
+    }
     request.params.validate();
     const std::shared_ptr<const LasSourceFormat> first =
         LasRecordReader(request.inputs.front()).shared_format();

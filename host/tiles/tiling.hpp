@@ -16,8 +16,10 @@
 
 namespace lidar_refine::tiles {
 
-/// A tile holds about this many points when the size is left to the default.
-inline constexpr double kDefaultTilePoints = 1.0e6;
+/// A tile holds about this many points when the size is left to the default: a refined tile of
+/// the generated city peaks near 0.8 GB at this size, and its halo of the default width adds
+/// about 12% to a core (20% at 1,000,000, docs/scaling.md).
+inline constexpr double kDefaultTilePoints = 2.0e6;
 
 struct TilingRequest {
     std::vector<std::string> inputs;  ///< LAS files, all of one point format and record length

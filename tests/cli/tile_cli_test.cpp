@@ -404,6 +404,31 @@ TEST_F(TiledCity, TwoInputsWithOtherOffsetsGiveThePointsOfOne) {
     EXPECT_LE(static_cast<double>(off), 0.001 * static_cast<double>(input_->size()));
 }
 
+TEST_F(TiledCity, ARefinedFileOfAnotherTileIsRefused) {
+    TempDir dir("tile_swapped");
+    fs::copy(dir_->file("work"), dir.file("work"), fs::copy_options::recursive);
+    // The largest tile's refined file in place of a smaller one's: enough points, not its own.
+    const auto by_size = [](const tiles::TileEntry& a, const tiles::TileEntry& b) {
+        return a.core_points + a.halo_points < b.core_points + b.halo_points;
+    };
+    const auto largest =
+        std::max_element(manifest_->tiles.begin(), manifest_->tiles.end(), by_size);
+    const auto smaller =
+        std::min_element(manifest_->tiles.begin(), manifest_->tiles.end(), by_size);
+    ASSERT_NE(largest, smaller);
+    fs::copy_file(dir.file("work/" + largest->refined_file),
+                  dir.file("work/" + smaller->refined_file), fs::copy_options::overwrite_existing);
+    const auto merged =
+        run_cli("merge " + dir.file("work/manifest.json") + " " + dir.file("m.las"));
+    EXPECT_EQ(merged.exit_code, 1);
+    EXPECT_NE(merged.err.find("is not a refined copy of tile " + smaller->name), std::string::npos)
+        << merged.err;
+    EXPECT_FALSE(fs::exists(dir.file("m.las")));
+    const auto twice = run_cli("tile " + city() + " " + city() + " --output-dir " + dir.file("t"));
+    EXPECT_EQ(twice.exit_code, 1);
+    EXPECT_NE(twice.err.find("is given twice"), std::string::npos) << twice.err;
+}
+
 TEST_F(TiledCity, AHaloBelowTheReachWarnsWithTheSafeValue) {
     TempDir dir("tile_small_halo");
     const auto run =
