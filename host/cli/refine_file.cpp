@@ -24,6 +24,8 @@ RefineRun refine_file(const std::string& input_path, const std::string& output_p
     WriteOptions write;
     write.ply_binary = !options.ply_ascii;
     write.las_upgrade_to_1_4 = options.las_1_4;
+    write.write_normals = options.write_normals_and_labels;
+    write.write_labels = options.write_normals_and_labels;
     const auto write_start = std::chrono::steady_clock::now();
     write_point_cloud(output_path, output, write);
     run.write_seconds = seconds_since(write_start);

@@ -21,6 +21,9 @@ struct RefineCommandOptions {
     bool quiet = false;
     bool ply_ascii = false;
     bool las_1_4 = false;
+    /// Normals and labels into outputs that can hold them. Off for the tiles of a LAS 1.0-1.2
+    /// input (which cannot), so that a tiled run says so once, not once a tile.
+    bool write_normals_and_labels = true;
 };
 
 /// The table for `options`; the lambdas write into it, so it must outlive the table.

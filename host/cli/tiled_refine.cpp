@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "cli/batch_plan.hpp"
 #include "cli/batch_run.hpp"
 #include "core/timing.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
+#include "lidar_refine/log.hpp"
 #include "tiles/tile_merge.hpp"
 #include "tiles/tiling.hpp"
 
@@ -43,6 +45,14 @@ std::vector<BatchFile> tile_batch(const tiles::TileManifest& manifest, const std
     return files;
 }
 
+// The minor version of a LAS file's header (the tiles are all of one format).
+int las_version_minor(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char header[26] = {};
+    in.read(header, sizeof header);
+    return in ? static_cast<unsigned char>(header[25]) : 4;
+}
+
 int refine_tiles(const tiles::TileManifest& manifest, const std::string& folder,
                  const std::vector<std::string>& names, const RefineCommandOptions& run_time,
                  BatchOptions batch) {
@@ -54,6 +64,12 @@ int refine_tiles(const tiles::TileManifest& manifest, const std::string& folder,
     fs::create_directories(batch.output_dir);
     RefineCommandOptions reporting = options;
     reporting.report_path = run_time.report_path;
+    if (!options.las_1_4 && las_version_minor(files.front().input) < 4) {
+        reporting.write_normals_and_labels = false;
+        log_warning(
+            "tiles of LAS 1.0-1.2: the refined tiles carry no normals and labels "
+            "(extra-bytes fields need LAS 1.4; --las-1.4 given to tile upgrades them)");
+    }
     return run_refine_batch(files, reporting, checked, batch);
 }
 

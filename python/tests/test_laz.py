@@ -141,6 +141,28 @@ def test_python_m_reads_and_writes_laz(house_crop, tmp_path):
     assert not (tmp_path / "x.laz").exists()
 
 
+def test_python_m_refines_laz_tiled_as_the_command_line_does_las(house_crop, tmp_path, cli):
+    """`refine A.laz B.laz OUT.laz --tiled` with the tile flags before the files: every LAZ
+    input decompressed, the same points as the C++ program's tiled run of the LAS files."""
+    survey = survey_file(house_crop, 6)
+    west = survey.x < np.median(survey.x)
+    for name, keep in (("west", west), ("east", ~west)):
+        part = laspy.LasData(survey.header)
+        part.points = survey.points[keep].copy()
+        part.write(tmp_path / f"{name}.las")
+        part.write(tmp_path / f"{name}.laz")
+    flags = ["--tiled", "--tile-size", "10", "--backend", "serial", "--quiet"]
+    by_cli = run([cli, "refine", *flags, tmp_path / "west.las", tmp_path / "east.las",
+                  tmp_path / "cli.las"])
+    assert by_cli.returncode == 0, by_cli.stderr
+    by_python = run([sys.executable, "-m", "lidar_refine", "refine", *flags,
+                     tmp_path / "west.laz", tmp_path / "east.laz", tmp_path / "python.laz"])
+    assert by_python.returncode == 0, by_python.stderr
+    a, b = laspy.read(tmp_path / "cli.las"), laspy.read(tmp_path / "python.laz")
+    assert len(a.points) > len(survey.points)
+    assert a.points.array.tobytes() == b.points.array.tobytes()
+
+
 def test_broken_laz_is_a_clear_error_and_writes_nothing(tmp_path):
     source = tmp_path / "broken.laz"
     source.write_bytes(b"LASF" + b"\0" * 300)
