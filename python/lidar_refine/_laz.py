@@ -48,10 +48,16 @@ def scratch_folder() -> Iterator[str]:
 
 
 def decompress(source: str, folder: str) -> str:
-    """`source` (.laz) as an uncompressed LAS in `folder`, named after it."""
+    """`source` (.laz) as an uncompressed LAS in `folder`, named after it (with a number added
+    when an input of the same name, from another folder, is there already)."""
     if not os.path.isfile(source):
         raise FileError(f"laz: cannot open '{source}': no such file")
-    target = os.path.join(folder, os.path.splitext(os.path.basename(source))[0] + ".las")
+    stem = os.path.splitext(os.path.basename(source))[0]
+    target = os.path.join(folder, stem + ".las")
+    count = 1
+    while os.path.exists(target):
+        count += 1
+        target = os.path.join(folder, f"{stem}-{count}.las")
     _copy(source, target, compress=False)
     return target
 

@@ -161,6 +161,15 @@ def test_python_m_refines_laz_tiled_as_the_command_line_does_las(house_crop, tmp
     a, b = laspy.read(tmp_path / "cli.las"), laspy.read(tmp_path / "python.laz")
     assert len(a.points) > len(survey.points)
     assert a.points.array.tobytes() == b.points.array.tobytes()
+    # Two inputs of one name from two folders stay two inputs.
+    for name in ("west", "east"):
+        (tmp_path / name).mkdir()
+        (tmp_path / f"{name}.laz").rename(tmp_path / name / "part.laz")
+    same_names = run([sys.executable, "-m", "lidar_refine", "refine", *flags,
+                      tmp_path / "west" / "part.laz", tmp_path / "east" / "part.laz",
+                      tmp_path / "named.laz"])
+    assert same_names.returncode == 0, same_names.stderr
+    assert laspy.read(tmp_path / "named.laz").points.array.tobytes() == a.points.array.tobytes()
 
 
 def test_broken_laz_is_a_clear_error_and_writes_nothing(tmp_path):
