@@ -234,6 +234,25 @@ void remove_earlier_tiling(const std::string& output_dir) {
     fs::remove(path, ignored);
 }
 
+// What an interrupted run can leave in the folders this command owns (DIR/tiles, DIR/refined):
+// part files that the next run would append to, and tiles or refined tiles no manifest lists,
+// which `refine --manifest --skip-existing` would take for done.
+void remove_leftovers(const std::string& output_dir) {
+    for (const char* folder : {kTilesFolder, kRefinedFolder}) {
+        const fs::path dir = resolve_in(output_dir, folder);
+        std::error_code error;
+        if (!fs::is_directory(dir, error)) continue;
+        std::vector<fs::path> leftovers;
+        for (const auto& entry : fs::directory_iterator(dir, error)) {
+            const std::string name = entry.path().filename().string();
+            const bool part = name.rfind(".tile_", 0) == 0 && entry.path().extension() == ".part";
+            const bool tile = name.rfind("tile_", 0) == 0 && entry.path().extension() == ".las";
+            if (part || tile) leftovers.push_back(entry.path());
+        }
+        for (const fs::path& path : leftovers) fs::remove(path, error);
+    }
+}
+
 double default_size(const Survey& survey, double halo) {
     const double area = static_cast<double>(survey.occupied_cells) * kDensityCell * kDensityCell;
     const double density = area > 0.0 ? static_cast<double>(survey.points) / area : 1.0;
@@ -327,6 +346,7 @@ TileManifest tile_inputs(const TilingRequest& request) {
 
     // Pass 2: every record into its core tile and the halos it lies in.
     remove_earlier_tiling(request.output_dir);
+    remove_leftovers(request.output_dir);
     const std::string tiles_folder = resolve_in(request.output_dir, kTilesFolder);
     fs::create_directories(tiles_folder);
     std::map<TileKey, TileSink> sinks;

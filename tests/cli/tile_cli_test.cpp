@@ -320,6 +320,25 @@ TEST_F(TiledCity, TheStepsRunApartGiveTheSameBytes) {
     const auto merged = run_cli("merge " + work + "/manifest.json " + dir.file("m.las"));
     ASSERT_EQ(merged.exit_code, 0) << merged.err;
     EXPECT_EQ(read_file_bytes(dir.file("m.las")), read_file_bytes(dir_->file("tiled.las")));
+    // Tiled again over what an interrupted run leaves: a part file the next run would append
+    // to, a tile and a refined tile no manifest lists. None of it reaches the result.
+    std::ofstream(work + "/tiles/.tile_1_1.core.part", std::ios::binary) << "stale records";
+    fs::copy_file(work + "/tiles/tile_1_1.las", work + "/tiles/tile_7_7.las");
+    fs::remove(work + "/manifest.json");
+    ASSERT_EQ(run_cli("tile " + city() + " --output-dir " + work + " --size 30 --quiet").exit_code,
+              0);
+    EXPECT_FALSE(fs::exists(work + "/tiles/tile_7_7.las"));
+    EXPECT_FALSE(fs::exists(work + "/tiles/.tile_1_1.core.part"));
+    EXPECT_TRUE(fs::is_empty(work + "/refined")) << "refined tiles of the earlier run stayed";
+    ASSERT_EQ(run_cli("refine --manifest " + work +
+                      "/manifest.json --backend serial --quiet "
+                      "--skip-existing")
+                  .exit_code,
+              0);
+    ASSERT_EQ(
+        run_cli("merge " + work + "/manifest.json " + dir.file("again.las") + " --quiet").exit_code,
+        0);
+    EXPECT_EQ(read_file_bytes(dir.file("again.las")), read_file_bytes(dir_->file("tiled.las")));
     // One tile again, on one thread: the same file.
     const tiles::TileEntry& tile = manifest_->tiles[manifest_->tiles.size() / 2];
     const std::string refined_tile = tiles::resolve_in(work, tile.refined_file);
