@@ -253,6 +253,21 @@ void remove_leftovers(const std::string& output_dir) {
     }
 }
 
+// A mistyped --size (0.001 for 1000) would write a file for every few points.
+constexpr double kMostTiles = 200000.0;
+
+void require_sensible_tile_count(const Survey& survey, double size) {
+    // Each occupied 10 m cell touches at most (10 / size + 1)^2 tiles.
+    const double per_cell = std::pow(std::ceil(kDensityCell / size) + 1.0, 2.0);
+    const double most = std::min(static_cast<double>(survey.occupied_cells) * per_cell,
+                                 static_cast<double>(survey.points));
+    if (most <= kMostTiles) return;
+    throw InvalidParameter("tile: --size " + exact_number(size) + " m would cut the inputs into " +
+                           "up to " + exact_number(std::round(most)) + " tiles (at most " +
+                           exact_number(kMostTiles) + "); tiles are meant to hold a million " +
+                           "points or more (leave --size out for that)");
+}
+
 double default_size(const Survey& survey, double halo) {
     const double area = static_cast<double>(survey.occupied_cells) * kDensityCell * kDensityCell;
     const double density = area > 0.0 ? static_cast<double>(survey.points) / area : 1.0;
@@ -334,6 +349,7 @@ TileManifest tile_inputs(const TilingRequest& request) {
     m.halo = request.halo >= 0.0 ? request.halo : std::ceil(m.reach * 10.0) / 10.0;
     m.size = request.size > 0.0 ? request.size : default_size(survey, m.halo);
     const TileGrid grid = m.grid();  // size and halo checked before the warning
+    require_sensible_tile_count(survey, m.size);
     if (m.halo < m.reach) {
         log_warning("tile: --halo " + exact_number(m.halo) + " m is less than the " +
                     exact_number(std::ceil(m.reach * 10.0) / 10.0) +

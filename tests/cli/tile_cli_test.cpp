@@ -513,6 +513,17 @@ TEST(TileErrors, SayWhatIsWrong) {
     expect(run_cli("refine --manifest " + manifest), 1, "manifest");
 }
 
+TEST(TileErrors, ASizeThatMakesAFileForEveryFewPointsIsRefused) {
+    TempDir dir("tile_tiny");
+    ASSERT_EQ(run_cli("synth tile " + dir.file("t.las") + " --points 250000 --quiet").exit_code, 0);
+    const auto r = run_cli("tile " + dir.file("t.las") + " --output-dir " + dir.file("w") +
+                           " --size 0.05 "
+                           "--halo 0");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("tiles are meant to hold"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir.file("w/tiles")));
+}
+
 TEST(TileErrors, InputsOfOtherFormatsAreRefused) {
     TempDir dir("tile_formats");
     ASSERT_EQ(run_cli("synth gable " + dir.file("a.las") + " --quiet").exit_code, 0);
