@@ -16,6 +16,7 @@ import contextlib
 import json
 import os
 import sys
+import tempfile
 import time
 import uuid
 from typing import TYPE_CHECKING, Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
@@ -102,13 +103,31 @@ def refine_tile(manifest: str, tile: str, backend: str = "auto",
     if os.environ.get("LIDAR_REFINE_THREADS") != value:
         os.environ["LIDAR_REFINE_THREADS"] = value
     start = time.perf_counter()
-    status = _core.run_command_line(
-        ["refine", "--manifest", manifest, "--tile", tile, "--quiet", "--backend", backend])
-    seconds = time.perf_counter() - start
-    if status != 0:
-        raise TileError(f"tile {tile}: refine --manifest exited with status {status} "
-                        f"(the library's message is on the worker's stderr)")
+    with tempfile.TemporaryDirectory(prefix="lidar_refine_tile_") as folder:
+        # The batch report carries a failed tile's message back to the client; the library's
+        # stderr goes to the worker's log alone.
+        report = os.path.join(folder, "report.json")
+        status = _core.run_command_line(
+            ["refine", "--manifest", manifest, "--tile", tile, "--quiet", "--backend", backend,
+             "--report", report])
+        seconds = time.perf_counter() - start
+        if status != 0:
+            raise TileError(f"tile {tile}: {_failure(report, status)}")
     return {"tile": tile, "seconds": seconds, "worker": _worker_address()}
+
+
+def _failure(report: str, status: int) -> str:
+    """The error of the tile's entry in a batch report, or the exit status when there is none
+    (the run failed before the tile: its message went to the worker's stderr)."""
+    try:
+        with open(report, encoding="utf-8") as stream:
+            errors = [entry.get("error") for entry in json.load(stream).get("files", [])]
+    except (OSError, ValueError, AttributeError):
+        errors = []
+    found = [error for error in errors if error]
+    if found:
+        return found[0]
+    return f"refine --manifest exited with status {status} (its message is on the worker's stderr)"
 
 
 def _worker_address() -> Optional[str]:

@@ -104,7 +104,8 @@ def test_a_broken_tile_fails_the_run_naming_it_and_a_rerun_finishes(client, city
     args = [str(manifest), "--scheduler", client.scheduler.address, "--output", str(output)]
     assert lrd.main(args + ["--quiet"]) == 1
     stderr = capfd.readouterr().err
-    assert f"tile {broken}: refine --manifest exited with status 1" in stderr
+    # The library's own message, carried from the worker by the tile's batch report.
+    assert f"tile {broken}: las: '" in stderr and f"{broken}.las" in stderr
     assert "rerun" in stderr and "nothing merged" in stderr
     assert not output.exists()
     assert sorted(refined_files(manifest)) == [name for name in names if name != broken]
