@@ -293,8 +293,8 @@ TileManifest tile_inputs(const TilingRequest& request) {
     for (const std::string& path : request.inputs) {
         if (format_from_path(path) != FileFormat::kLas) {
             throw InputError("tile: '" + path + "' is not a LAS file (tile reads .las; " +
-                             "`lidar-refine convert` or python -m lidar_refine turns others " +
-                             "into LAS)");
+                             "python -m lidar_refine tile reads .laz too; `lidar-refine " +
+                             "convert` turns PLY and XYZ into LAS)");
         }
     }
     for (std::size_t i = 0; i < request.inputs.size(); ++i) {

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 import sys
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 from . import _core
 from ._api import _call
@@ -95,29 +95,67 @@ def _name_user_paths_in_report(args: List[str], positions: List[int]) -> None:
     os.replace(temporary, path)
 
 
+def _paths(command: str, args: List[str]) -> Tuple[List[int], List[int], List[int]]:
+    """(every positional argument, the inputs among them, the outputs) of `command ARGS...`,
+    as indices into ARGS."""
+    takes = _flags_with_values() if command in ("refine", "tile") else {}
+    if command == "tile":
+        takes.update({"--output-dir": 1, "--size": 1})
+    positions = _positions(args, takes)
+    if command == "tile":
+        return positions, positions, []
+    if command == "merge":
+        return positions, [], positions[1:2]
+    if command == "refine" and "--tiled" in args:  # INPUT... OUTPUT
+        return positions, positions[:-1], positions[-1:]
+    return positions, positions[:1], positions[1:2] if command != "info" else []
+
+
+def _name_user_inputs_in_manifest(args: List[str], decompressed: Dict[str, str]) -> None:
+    """The manifest of a `tile` of LAZ inputs records the user's files (path, size, time), not
+    the temporary LAS ones the tiles were cut from."""
+    if "--output-dir" not in args[:-1]:
+        return
+    path = os.path.join(args[args.index("--output-dir") + 1], "manifest.json")
+    with open(path, encoding="utf-8") as stream:
+        manifest = json.load(stream)
+    for entry in manifest["inputs"]:
+        source = decompressed.get(entry["path"])
+        if source is not None:
+            info = os.stat(source)
+            entry.update(path=os.path.abspath(source), bytes=info.st_size,
+                         modified_ns=info.st_mtime_ns)
+    temporary = f"{path}.tmp-{os.getpid()}"
+    with open(temporary, "w", encoding="utf-8") as stream:
+        json.dump(manifest, stream, indent=2)
+        stream.write("\n")
+    os.replace(temporary, path)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """`python -m lidar_refine COMMAND ...`: the command line, LAZ inputs and outputs of refine,
-    info and convert going through laspy. Returns the exit status (0, 1 error, 2 usage)."""
+    info, convert, tile and merge going through laspy. Returns the exit status (0, 1 error, 2
+    usage)."""
     args = list(sys.argv[1:] if argv is None else argv)
-    if not args or args[0] not in ("refine", "info", "convert"):
+    if not args or args[0] not in ("refine", "info", "convert", "tile", "merge"):
         return _core.run_command_line(args)
     # A batch (--output-dir) runs as the C++ command line does: its LAZ files fail one by one,
     # each naming the single-file route.
-    if any(arg == "--output-dir" or arg.startswith("--output-dir=") for arg in args):
+    if args[0] != "tile" and any(arg == "--output-dir" or arg.startswith("--output-dir=")
+                                 for arg in args):
         return _core.run_command_line(args)
-    takes = _flags_with_values() if args[0] == "refine" else {}
-    positions = _positions(args[1:], takes)
-    tiled = args[0] == "refine" and "--tiled" in args  # INPUT... OUTPUT
-    inputs, outputs = (positions[:-1], positions[-1:]) if tiled else (positions[:1], positions[1:2])
+    positions, inputs, outputs = _paths(args[0], args[1:])
     laz_inputs = [p for p in inputs if is_laz(args[1 + p])]
-    laz_outputs = [p for p in outputs if args[0] != "info" and is_laz(args[1 + p])]
+    laz_outputs = [p for p in outputs if is_laz(args[1 + p])]
     if not laz_inputs and not laz_outputs:
         return _core.run_command_line(args)
     try:
         with scratch_folder() as folder:
             library_args = list(args)
+            decompressed: Dict[str, str] = {}
             for p in laz_inputs:
                 library_args[1 + p] = decompress(args[1 + p], folder)
+                decompressed[os.path.abspath(library_args[1 + p])] = args[1 + p]
             for p in laz_outputs:
                 library_args[1 + p] = _library_output(args[1 + p], folder)
             status = _core.run_command_line(library_args)
@@ -126,8 +164,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                     compress(library_args[1 + p], args[1 + p])
                     if "--quiet" not in args:
                         print(f"laz: compressed through laspy -> {args[1 + p]}")
-                if args[0] == "refine":
+                if args[0] == "refine" and "--tiled" not in args:
                     _name_user_paths_in_report(args, positions)
+                if args[0] == "tile":
+                    _name_user_inputs_in_manifest(args, decompressed)
             return status
     except Exception as error:  # the library's messages, as the C++ command line prints them
         print(f"lidar-refine: error: {error}", file=sys.stderr)

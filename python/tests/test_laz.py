@@ -172,6 +172,33 @@ def test_python_m_refines_laz_tiled_as_the_command_line_does_las(house_crop, tmp
     assert laspy.read(tmp_path / "named.laz").points.array.tobytes() == a.points.array.tobytes()
 
 
+def test_python_m_tiles_and_merges_laz(house_crop, tmp_path, cli):
+    """`tile` of a LAZ input and `merge` into LAZ: the manifest names the user's file, and the
+    points are those of the C++ program's tiled run of the LAS file."""
+    survey = survey_file(house_crop, 6)
+    survey.write(tmp_path / "survey.las")
+    survey.write(tmp_path / "survey.laz")
+    by_cli = run([cli, "refine", tmp_path / "survey.las", tmp_path / "cli.las", "--tiled",
+                  "--tile-size", "10", "--backend", "serial", "--quiet"])
+    assert by_cli.returncode == 0, by_cli.stderr
+    work = tmp_path / "work"
+    tiled = run([sys.executable, "-m", "lidar_refine", "tile", "--output-dir", work,
+                 tmp_path / "survey.laz", "--size", "10", "--quiet"])
+    assert tiled.returncode == 0, tiled.stderr
+    manifest = json.loads((work / "manifest.json").read_text())
+    assert manifest["inputs"][0]["path"] == str(tmp_path / "survey.laz")
+    assert manifest["inputs"][0]["bytes"] == (tmp_path / "survey.laz").stat().st_size
+    refined = run([sys.executable, "-m", "lidar_refine", "refine", "--manifest",
+                   work / "manifest.json", "--backend", "serial", "--quiet"])
+    assert refined.returncode == 0, refined.stderr
+    merged = run([sys.executable, "-m", "lidar_refine", "merge", work / "manifest.json",
+                  tmp_path / "merged.laz"])
+    assert merged.returncode == 0, merged.stderr
+    assert "compressed through laspy" in merged.stdout
+    a, b = laspy.read(tmp_path / "cli.las"), laspy.read(tmp_path / "merged.laz")
+    assert a.points.array.tobytes() == b.points.array.tobytes()
+
+
 def test_broken_laz_is_a_clear_error_and_writes_nothing(tmp_path):
     source = tmp_path / "broken.laz"
     source.write_bytes(b"LASF" + b"\0" * 300)
