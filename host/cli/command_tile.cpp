@@ -18,6 +18,7 @@ struct TileCommandOptions {
     std::string output_dir;
     double size = 0.0;
     double halo = -1.0;
+    std::uint64_t spacing_sample = 4000000;
     bool quiet = false;
 };
 
@@ -37,6 +38,15 @@ std::vector<OptionSpec> tile_option_table(TileCommandOptions& o) {
          "points around each core a tile also holds, as context (default: how far the pipeline "
          "reaches with the parameters, printed)",
          store_double(o.halo, "--halo")},
+        {"--spacing-sample",
+         {"N"},
+         "estimate the spacing from at most about N points of the refined classes (default "
+         "4000000; 0 = all): above it, from an even share of 100 m blocks, bounding memory",
+         [&o](const std::vector<std::string>& v) {
+             const long long n = parse_integer("--spacing-sample", v.at(0));
+             if (n < 0) throw UsageError("--spacing-sample: expected a count >= 0");
+             o.spacing_sample = static_cast<std::uint64_t>(n);
+         }},
         {"--quiet", {}, "print nothing on success", store_true(o.quiet)},
     };
 }
@@ -56,9 +66,8 @@ void print_tiling_summary(const tiles::TileManifest& m, const std::string& folde
         m.points > 0 ? 100.0 * static_cast<double>(halo_points) / static_cast<double>(m.points)
                      : 0.0);
     if (m.spacing_estimated) {
-        std::printf("spacing %.4g m, estimated once from the %llu points of classes %s\n",
-                    m.spacing, static_cast<unsigned long long>(m.spacing_points),
-                    m.classes.c_str());
+        std::printf("spacing %.4g m, estimated once from %llu points of classes %s\n", m.spacing,
+                    static_cast<unsigned long long>(m.spacing_points), m.classes.c_str());
     } else {
         std::printf("spacing %.4g m (given); classes %s\n", m.spacing, m.classes.c_str());
     }
@@ -86,8 +95,10 @@ int run_tile(const std::vector<std::string>& args) {
     const CheckedRefineOptions checked = check_refine_options(refine);
 
     const auto start = std::chrono::steady_clock::now();
-    const tiles::TileManifest manifest = tiles::tile_inputs(
-        make_tiling_request(inputs, tile.output_dir, tile.size, tile.halo, refine, checked, given));
+    tiles::TilingRequest request =
+        make_tiling_request(inputs, tile.output_dir, tile.size, tile.halo, refine, checked, given);
+    request.spacing_sample = tile.spacing_sample;
+    const tiles::TileManifest manifest = tiles::tile_inputs(request);
     if (!tile.quiet) print_tiling_summary(manifest, tile.output_dir, seconds_since(start));
     return 0;
 }

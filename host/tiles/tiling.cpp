@@ -162,20 +162,57 @@ Survey survey_inputs(const TilingRequest& request,
     return survey;
 }
 
-// s of the refined points of the whole input (D2), as an untiled run would estimate it.
-SpacingEstimate estimate_global_spacing(const TilingRequest& request,
-                                        const std::shared_ptr<const LasSourceFormat>& first,
-                                        const ClassRule& rule, std::uint64_t refined_points) {
+// Blocks of the spacing sample: wide against a roof and a cell of the estimate (3 s), so that
+// the sample's artificial outline (cells at a block's edge) is a few percent of its cells.
+constexpr double kSampleBlock = 100.0;
+
+std::uint64_t block_hash(const Eigen::Vector3d& p) {
+    // splitmix64 of the block's column and row: blocks taken evenly over the survey.
+    std::uint64_t h =
+        static_cast<std::uint64_t>(std::floor(p.x() / kSampleBlock)) * 0x9E3779B97F4A7C15ull ^
+        static_cast<std::uint64_t>(std::floor(p.y() / kSampleBlock));
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    return h ^ (h >> 31);
+}
+
+// s of the refined points of the whole input (D2), as an untiled run would estimate it. Above
+// request.spacing_sample points, of those in one residue class of 100 m blocks (the first
+// refined point's), so that memory stays bounded: docs/scaling.md, "The grid".
+struct GlobalSpacing {
+    SpacingEstimate estimate;
+    std::uint64_t points = 0;  // estimated from
+};
+
+GlobalSpacing estimate_global_spacing(const TilingRequest& request,
+                                      const std::shared_ptr<const LasSourceFormat>& first,
+                                      const ClassRule& rule, std::uint64_t refined_points) {
+    const std::uint64_t classes_of_blocks =
+        request.spacing_sample == 0 || refined_points <= request.spacing_sample
+            ? 1
+            : (refined_points + request.spacing_sample - 1) / request.spacing_sample;
     std::vector<Eigen::Vector3d> positions;
-    positions.reserve(static_cast<std::size_t>(refined_points));
+    positions.reserve(static_cast<std::size_t>(refined_points / classes_of_blocks));
     const int point_format = first->header.point_format;
+    bool chosen = false;
+    std::uint64_t residue = 0;
     for_each_record(request.inputs, request.block_points, first,
                     [&](const std::uint8_t* record, const std::string&, const LasRecordReader&) {
                         if (!rule.refined[las::record_class(point_format, record)]) return;
-                        positions.push_back(las::record_position(first->header, record));
+                        const Eigen::Vector3d p = las::record_position(first->header, record);
+                        if (classes_of_blocks > 1) {
+                            const std::uint64_t r = block_hash(p) % classes_of_blocks;
+                            if (!chosen) residue = r;
+                            chosen = true;
+                            if (r != residue) return;
+                        }
+                        positions.push_back(p);
                     });
+    GlobalSpacing spacing;
+    spacing.points = positions.size();
     PointCloud cloud = make_point_cloud(std::move(positions));
-    return estimate_spacing(cloud, request.params.spacing);
+    spacing.estimate = estimate_spacing(cloud, request.params.spacing);
+    return spacing;
 }
 
 // One tile's records while they are written: core and halo in part files of their own, joined
@@ -335,14 +372,13 @@ TileManifest tile_inputs(const TilingRequest& request) {
         m.spacing = request.params.spacing.spacing;
         m.spacing_estimated = false;
     } else {
-        const SpacingEstimate estimate =
-            estimate_global_spacing(request, first, rule, refined_points);
-        if (!(estimate.spacing > 0.0)) {
+        const GlobalSpacing global = estimate_global_spacing(request, first, rule, refined_points);
+        if (!(global.estimate.spacing > 0.0)) {
             throw InputError("tile: the points of the classes " + rule.text +
                              " have fewer than 2 distinct positions; nothing to refine");
         }
-        m.spacing = estimate.spacing;
-        m.spacing_points = refined_points;
+        m.spacing = global.estimate.spacing;
+        m.spacing_points = global.points;
     }
     const RefineParams resolved = request.params.resolve(m.spacing);
     m.reach = pipeline_reach(resolved, request.steps);

@@ -1,9 +1,8 @@
 #pragma once
 // `lidar-refine tile`: LAS inputs streamed a block at a time into the tiles of a TileGrid, each
 // tile a LAS file of the inputs' format holding its core points first and its halo points
-// after, with a manifest (tile_manifest.hpp). Memory is bounded by the block and the write
-// buffers, plus 24 bytes per refined-class point while the spacing is estimated (none when
-// --spacing is given).
+// after, with a manifest (tile_manifest.hpp). Memory is bounded by the block, the write
+// buffers and the spacing's sample (none when --spacing is given).
 
 #include <cstddef>
 #include <cstdint>
@@ -31,6 +30,9 @@ struct TilingRequest {
     std::vector<std::uint8_t> classes;  ///< empty: every point, or the default rule
     bool classes_given = false;
     std::vector<std::string> parameters;  ///< the refine flags, recorded in the manifest
+    /// Most refined-class points the spacing is estimated from (24 bytes each, twice, while
+    /// it is): above it, from those in an even share of 100 m blocks. 0 = every point.
+    std::uint64_t spacing_sample = 4000000;
     std::size_t block_points = std::size_t{1} << 20;   ///< records read at once
     std::size_t buffer_bytes = std::size_t{64} << 20;  ///< tile records held before a flush
 };

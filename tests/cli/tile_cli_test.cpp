@@ -448,6 +448,18 @@ TEST_F(TiledCity, ARefinedFileOfAnotherTileIsRefused) {
     EXPECT_NE(twice.err.find("is given twice"), std::string::npos) << twice.err;
 }
 
+TEST_F(TiledCity, TheSpacingOfASampleOfBlocksIsTheWholeInputsWithinAFewPercent) {
+    TempDir dir("tile_sample");
+    const auto r = run_cli("tile " + city() + " --output-dir " + dir.file("w") +
+                           " --size 30 --spacing-sample 9000 --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const tiles::TileManifest sampled = tiles::read_manifest(dir.file("w/manifest.json"));
+    EXPECT_LT(sampled.spacing_points, manifest_->spacing_points);
+    EXPECT_GT(sampled.spacing_points, 2000u);
+    EXPECT_NEAR(sampled.spacing, manifest_->spacing, 0.05 * manifest_->spacing);
+    EXPECT_NE(sampled.spacing, manifest_->spacing);
+}
+
 TEST_F(TiledCity, AHaloBelowTheReachWarnsWithTheSafeValue) {
     TempDir dir("tile_small_halo");
     const auto run =
