@@ -4,11 +4,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "cli/batch_plan.hpp"
 #include "cli/batch_run.hpp"
 #include "core/timing.hpp"
+#include "io/las_stream.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/log.hpp"
@@ -47,10 +47,7 @@ std::vector<BatchFile> tile_batch(const tiles::TileManifest& manifest, const std
 
 // The minor version of a LAS file's header (the tiles are all of one format).
 int las_version_minor(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    char header[26] = {};
-    in.read(header, sizeof header);
-    return in ? static_cast<unsigned char>(header[25]) : 4;
+    return las::LasRecordReader(path).format().header.version_minor;
 }
 
 int refine_tiles(const tiles::TileManifest& manifest, const std::string& folder,
