@@ -313,6 +313,83 @@ double default_size(const Survey& survey, double halo) {
     return std::max(std::ceil(side / 10.0) * 10.0, std::ceil(4.0 * halo / 10.0) * 10.0);
 }
 
+// Pass 2: every record of the inputs into its core tile's part file and into the part files of
+// the halos it lies in; then each tile with a core point joined into its LAS file (core, then
+// halo). Returns the tiles in TileKey order.
+std::vector<TileEntry> write_tiles(const TilingRequest& request,
+                                   const std::shared_ptr<const LasSourceFormat>& first,
+                                   const TileGrid& grid, const ClassRule& rule) {
+    std::vector<TileEntry> tiles;
+    const std::string tiles_folder = resolve_in(request.output_dir, kTilesFolder);
+    fs::create_directories(tiles_folder);
+    std::map<TileKey, TileSink> sinks;
+    std::size_t buffered = 0;
+    const auto flush_all = [&] {
+        for (auto& [key, sink] : sinks) {
+            append_part(part_path(tiles_folder, key, "core"), sink.core);
+            append_part(part_path(tiles_folder, key, "halo"), sink.halo);
+        }
+        buffered = 0;
+    };
+    const std::size_t length = first->header.record_length;
+    const int point_format = first->header.point_format;
+    std::vector<TileKey> halo_keys;
+    try {
+        for_each_record(
+            request.inputs, request.block_points, first,
+            [&](const std::uint8_t* record, const std::string&, const LasRecordReader&) {
+                const Eigen::Vector3d p = las::record_position(first->header, record);
+                const bool refined = rule.refined[las::record_class(point_format, record)];
+                TileSink& home = sinks[grid.core_tile(p.x(), p.y())];
+                home.core.insert(home.core.end(), record, record + length);
+                ++home.core_points;
+                home.selected_points += refined ? 1 : 0;
+                buffered += length;
+                grid.halo_tiles(p.x(), p.y(), halo_keys);
+                for (const TileKey& key : halo_keys) {
+                    TileSink& sink = sinks[key];
+                    sink.halo.insert(sink.halo.end(), record, record + length);
+                    ++sink.halo_points;
+                    sink.selected_points += refined ? 1 : 0;
+                    buffered += length;
+                }
+                if (buffered >= request.buffer_bytes) flush_all();
+            });
+        flush_all();
+        for (auto& [key, sink] : sinks) {
+            const std::string core_part = part_path(tiles_folder, key, "core");
+            const std::string halo_part = part_path(tiles_folder, key, "halo");
+            if (sink.core_points > 0) {
+                TileEntry entry;
+                entry.key = key;
+                entry.name = tile_name(key);
+                entry.file = std::string(kTilesFolder) + "/" + entry.name + ".las";
+                entry.refined_file = std::string(kRefinedFolder) + "/" + entry.name + ".las";
+                entry.core = grid.core(key);
+                entry.extended = grid.extended(key);
+                entry.core_points = sink.core_points;
+                entry.halo_points = sink.halo_points;
+                entry.selected_points = sink.selected_points;
+                las::LasRecordWriter writer(resolve_in(request.output_dir, entry.file), first);
+                copy_part(core_part, length, request.block_points, writer);
+                copy_part(halo_part, length, request.block_points, writer);
+                writer.commit();
+                tiles.push_back(std::move(entry));
+            }
+            fs::remove(core_part);
+            fs::remove(halo_part);
+        }
+    } catch (...) {
+        std::error_code ignored;
+        for (const auto& [key, sink] : sinks) {
+            fs::remove(part_path(tiles_folder, key, "core"), ignored);
+            fs::remove(part_path(tiles_folder, key, "halo"), ignored);
+        }
+        throw;
+    }
+    return tiles;
+}
+
 }  // namespace
 
 std::int64_t file_modified_ns(const std::string& path) {
@@ -399,73 +476,7 @@ TileManifest tile_inputs(const TilingRequest& request) {
     // Pass 2: every record into its core tile and the halos it lies in.
     remove_earlier_tiling(request.output_dir);
     remove_leftovers(request.output_dir);
-    const std::string tiles_folder = resolve_in(request.output_dir, kTilesFolder);
-    fs::create_directories(tiles_folder);
-    std::map<TileKey, TileSink> sinks;
-    std::size_t buffered = 0;
-    const auto flush_all = [&] {
-        for (auto& [key, sink] : sinks) {
-            append_part(part_path(tiles_folder, key, "core"), sink.core);
-            append_part(part_path(tiles_folder, key, "halo"), sink.halo);
-        }
-        buffered = 0;
-    };
-    const std::size_t length = first->header.record_length;
-    const int point_format = first->header.point_format;
-    std::vector<TileKey> halo_keys;
-    try {
-        for_each_record(
-            request.inputs, request.block_points, first,
-            [&](const std::uint8_t* record, const std::string&, const LasRecordReader&) {
-                const Eigen::Vector3d p = las::record_position(first->header, record);
-                const bool refined = rule.refined[las::record_class(point_format, record)];
-                TileSink& home = sinks[grid.core_tile(p.x(), p.y())];
-                home.core.insert(home.core.end(), record, record + length);
-                ++home.core_points;
-                home.selected_points += refined ? 1 : 0;
-                buffered += length;
-                grid.halo_tiles(p.x(), p.y(), halo_keys);
-                for (const TileKey& key : halo_keys) {
-                    TileSink& sink = sinks[key];
-                    sink.halo.insert(sink.halo.end(), record, record + length);
-                    ++sink.halo_points;
-                    sink.selected_points += refined ? 1 : 0;
-                    buffered += length;
-                }
-                if (buffered >= request.buffer_bytes) flush_all();
-            });
-        flush_all();
-        for (auto& [key, sink] : sinks) {
-            const std::string core_part = part_path(tiles_folder, key, "core");
-            const std::string halo_part = part_path(tiles_folder, key, "halo");
-            if (sink.core_points > 0) {
-                TileEntry entry;
-                entry.key = key;
-                entry.name = tile_name(key);
-                entry.file = std::string(kTilesFolder) + "/" + entry.name + ".las";
-                entry.refined_file = std::string(kRefinedFolder) + "/" + entry.name + ".las";
-                entry.core = grid.core(key);
-                entry.extended = grid.extended(key);
-                entry.core_points = sink.core_points;
-                entry.halo_points = sink.halo_points;
-                entry.selected_points = sink.selected_points;
-                las::LasRecordWriter writer(resolve_in(request.output_dir, entry.file), first);
-                copy_part(core_part, length, request.block_points, writer);
-                copy_part(halo_part, length, request.block_points, writer);
-                writer.commit();
-                m.tiles.push_back(std::move(entry));
-            }
-            fs::remove(core_part);
-            fs::remove(halo_part);
-        }
-    } catch (...) {
-        std::error_code ignored;
-        for (const auto& [key, sink] : sinks) {
-            fs::remove(part_path(tiles_folder, key, "core"), ignored);
-            fs::remove(part_path(tiles_folder, key, "halo"), ignored);
-        }
-        throw;
-    }
+    m.tiles = write_tiles(request, first, grid, rule);
     write_file_atomically(manifest_path(request.output_dir), format_manifest(m));
     return m;
 }
