@@ -45,9 +45,17 @@ std::vector<BatchFile> tile_batch(const tiles::TileManifest& manifest, const std
     return files;
 }
 
-// The minor version of a LAS file's header (the tiles are all of one format).
-int las_version_minor(const std::string& path) {
-    return las::LasRecordReader(path).format().header.version_minor;
+// The minor version of the tiles' LAS headers (they are all of one format), from the first that
+// reads; 4 when none does: each broken tile then fails alone in the batch, naming itself.
+int las_version_minor(const std::vector<BatchFile>& files) {
+    for (const BatchFile& file : files) {
+        try {
+            return las::LasRecordReader(file.input).format().header.version_minor;
+        } catch (const Error&) {
+            continue;
+        }
+    }
+    return 4;
 }
 
 int refine_tiles(const tiles::TileManifest& manifest, const std::string& folder,
@@ -61,7 +69,7 @@ int refine_tiles(const tiles::TileManifest& manifest, const std::string& folder,
     fs::create_directories(batch.output_dir);
     RefineCommandOptions reporting = options;
     reporting.report_path = run_time.report_path;
-    if (!options.las_1_4 && las_version_minor(files.front().input) < 4) {
+    if (!options.las_1_4 && las_version_minor(files) < 4) {
         reporting.write_normals_and_labels = false;
         log_warning(
             "tiles of LAS 1.0-1.2: the refined tiles carry no normals and labels "

@@ -460,6 +460,24 @@ TEST_F(TiledCity, TheSpacingOfASampleOfBlocksIsTheWholeInputsWithinAFewPercent) 
     EXPECT_NE(sampled.spacing, manifest_->spacing);
 }
 
+TEST_F(TiledCity, ABrokenTileFailsAloneAndTheOthersAreRefined) {
+    TempDir dir("tile_broken");
+    fs::copy(dir_->file("work"), dir.file("work"), fs::copy_options::recursive);
+    fs::remove_all(dir.file("work/refined"));
+    const tiles::TileEntry& first = manifest_->tiles.front();
+    std::ofstream(dir.file("work/" + first.file), std::ios::binary) << "not a LAS file at all";
+    const auto r = run_cli("refine --manifest " + dir.file("work/manifest.json") +
+                           " --backend serial --report " + dir.file("r.json"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("not a LAS file"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find(std::to_string(manifest_->tiles.size() - 1) + " refined, 0 skipped, 1 "
+                                                                       "failed"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(read_file_bytes(dir.file("r.json")).find("not a LAS file"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir.file("work/" + first.refined_file)));
+}
+
 TEST_F(TiledCity, AHaloBelowTheReachWarnsWithTheSafeValue) {
     TempDir dir("tile_small_halo");
     const auto run =
