@@ -95,12 +95,8 @@ bool same_request(const tiles::TileManifest& m, const tiles::TilingRequest& requ
     if (request.params.spacing.spacing > 0.0 && request.params.spacing.spacing != m.spacing) {
         return false;
     }
-    if (request.classes_given) {
-        std::string classes;
-        for (const std::uint8_t c : request.classes) {
-            classes += (classes.empty() ? "" : ",") + std::to_string(c);
-        }
-        if ((classes.empty() ? "all" : classes) != m.classes) return false;
+    if (request.classes_given && tiles::class_list_text(request.classes) != m.classes) {
+        return false;
     }
     return true;
 }
@@ -222,12 +218,8 @@ int run_refine_tiled(const std::vector<std::string>& positional, const TiledOpti
             seconds_since(start));
     }
     if (!tiled.keep_tiles) {
+        tiles::remove_tiling(manifest, work);
         std::error_code ignored;
-        for (const tiles::TileEntry& t : manifest.tiles) {
-            fs::remove(tiles::resolve_in(work, t.file), ignored);
-            fs::remove(tiles::resolve_in(work, t.refined_file), ignored);
-        }
-        fs::remove(tiles::manifest_path(work), ignored);
         for (const char* folder : {"tiles", "refined"}) {
             fs::remove(tiles::resolve_in(work, folder), ignored);  // only when empty
         }

@@ -45,15 +45,9 @@ ClassRule class_rule(const TilingRequest& request, const std::vector<std::uint64
     ClassRule rule;
     std::vector<std::uint8_t> classes = request.classes;
     if (!request.classes_given && counts[6] > 0) classes = {6};
-    if (classes.empty()) {
-        rule.refined.fill(true);
-        rule.text = "all";
-        return rule;
-    }
-    for (const std::uint8_t c : classes) {
-        rule.refined[c] = true;
-        rule.text += (rule.text.empty() ? "" : ",") + std::to_string(c);
-    }
+    rule.text = class_list_text(classes);
+    if (classes.empty()) rule.refined.fill(true);
+    for (const std::uint8_t c : classes) rule.refined[c] = true;
     return rule;
 }
 
@@ -263,12 +257,7 @@ void remove_earlier_tiling(const std::string& output_dir) {
         throw InputError("tile: '" + output_dir + "' holds a manifest this run would replace " +
                          "but cannot read (" + e.what() + "); remove it or choose another folder");
     }
-    std::error_code ignored;
-    for (const TileEntry& t : earlier.tiles) {
-        fs::remove(resolve_in(output_dir, t.file), ignored);
-        fs::remove(resolve_in(output_dir, t.refined_file), ignored);
-    }
-    fs::remove(path, ignored);
+    remove_tiling(earlier, output_dir);
 }
 
 // What an interrupted run can leave in the folders this command owns (DIR/tiles, DIR/refined):
@@ -396,6 +385,21 @@ std::int64_t file_modified_ns(const std::string& path) {
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0) return 0;
     return static_cast<std::int64_t>(info.st_mtim.tv_sec) * 1000000000 + info.st_mtim.tv_nsec;
+}
+
+std::string class_list_text(const std::vector<std::uint8_t>& classes) {
+    std::string text;
+    for (const std::uint8_t c : classes) text += (text.empty() ? "" : ",") + std::to_string(c);
+    return text.empty() ? "all" : text;
+}
+
+void remove_tiling(const TileManifest& manifest, const std::string& folder) {
+    std::error_code ignored;
+    for (const TileEntry& t : manifest.tiles) {
+        fs::remove(resolve_in(folder, t.file), ignored);
+        fs::remove(resolve_in(folder, t.refined_file), ignored);
+    }
+    fs::remove(manifest_path(folder), ignored);
 }
 
 std::string manifest_path(const std::string& output_dir) {

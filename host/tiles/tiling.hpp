@@ -47,6 +47,12 @@ TileManifest tile_inputs(const TilingRequest& request);
 /// manifest records to tell a changed input.
 std::int64_t file_modified_ns(const std::string& path);
 
+/// The manifest's text for a list of classes: "all" for none, else the codes comma separated.
+std::string class_list_text(const std::vector<std::uint8_t>& classes);
+
+/// Removes what `manifest` in `folder` lists: its tiles, its refined tiles and the manifest.
+void remove_tiling(const TileManifest& manifest, const std::string& folder);
+
 /// The manifest's path in `output_dir`.
 std::string manifest_path(const std::string& output_dir);
 
