@@ -15,7 +15,8 @@ set(pipeline_sources
     pipeline/boundary_push.cpp
     pipeline/roof_blocks.cpp
     pipeline/smoothing_stages.cpp
-    pipeline/smoothing_step.cpp pipeline/spacing.cpp pipeline/upsampling_stages.cpp)
+    pipeline/smoothing_step.cpp pipeline/spacing.cpp pipeline/upsampling_outcome.cpp
+    pipeline/upsampling_stages.cpp)
 set(reference_sources
     reference/boundary_detection_reference.cpp
     reference/boundary_direction_estimation_reference.cpp
@@ -42,7 +43,9 @@ set(opencl_sources
     opencl/boundary_direction_estimation_opencl.cpp
     opencl/boundary_direction_smoothing_opencl.cpp
     opencl/boundary_position_smoothing_opencl.cpp
+    opencl/colour_grid.cpp
     opencl/interior_follow_opencl.cpp
+    opencl/interior_upsampling_opencl.cpp
     opencl/normal_estimation_opencl.cpp
     opencl/normal_smoothing_opencl.cpp
     opencl/opencl_backend.cpp
@@ -60,6 +63,7 @@ set(opencl_sources
 set(kernel_files
     best_plane.cl boundary_detection.cl boundary_direction_estimation.cl
     boundary_direction_smoothing.cl boundary_position_smoothing.cl interior_follow.cl
+    interior_upsampling.cl
     normal_estimation.cl normal_smoothing.cl position_smoothing.cl common.clh eigen3.clh
     shared_types.h)
 list(TRANSFORM kernel_files PREPEND "${PROJECT_SOURCE_DIR}/kernels/")

@@ -75,6 +75,7 @@ if(LIDAR_REFINE_WITH_OPENCL)
     lidar_refine_test(opencl/opencl_infrastructure_test)
     lidar_refine_test(opencl/opencl_equivalence_test LABELS equivalence)
     lidar_refine_test(opencl/opencl_determinism_test)
+    lidar_refine_test(opencl/opencl_upsampling_test LABELS equivalence)
     lidar_refine_test(opencl/validate_test)
 endif()
 

@@ -6,6 +6,7 @@
 #include "cli/stage_validation.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "cli/equivalence_rules.hpp"
@@ -15,6 +16,7 @@
 #include "neighbours/stage_lists.hpp"
 #include "pipeline/duplicate_collapse.hpp"
 #include "pipeline/equivalence_tolerances.hpp"
+#include "pipeline/upsampling_outcome.hpp"
 
 namespace lidar_refine::cli {
 namespace {
@@ -100,6 +102,12 @@ class StageChain {
     void boundary_positions(bool keep_chain);
     void interior_follow(const PointCloud& moved);
     void upsampling(const std::string& name, bool enhance);
+    void compare_outcomes(const std::string& name, const PointCloud& ref, const PointCloud& other,
+                          double ref_s, double other_s);
+    void compare_by_index(const std::string& name, const PointCloud& ref, const PointCloud& other,
+                          const std::vector<Eigen::Vector3d>& ref_dirs,
+                          const std::vector<Eigen::Vector3d>& other_dirs, double ref_s,
+                          double other_s);
 };
 
 void StageChain::run(const RefineSteps& steps) {
@@ -297,8 +305,10 @@ void StageChain::interior_follow(const PointCloud& moved) {
     rows_.push_back(tally.finish(ref_s, other_s));
 }
 
-// An up-sampling pass grows the cloud: the two outputs must hold the same points, compared by
-// index (each backend appends in its visiting order), with their normals, labels and directions.
+// An up-sampling pass grows the cloud. The points it had stay as they were on both sides. Interior
+// up-sampling on the engine visits the points in colour passes, another order than the
+// reference's, and is compared by outcome (pipeline/upsampling_outcome.hpp); the passes both
+// backends run with the host's code must hold the same points, by index.
 void StageChain::upsampling(const std::string& name, bool enhance) {
     PointCloud ref = base_, other = base_;
     std::vector<Eigen::Vector3d> ref_dirs = directions_, other_dirs = directions_;
@@ -314,6 +324,44 @@ void StageChain::upsampling(const std::string& name, bool enhance) {
     const double ref_s = timed([&] { run(ref, ref_dirs, reference_); });
     const double other_s = timed([&] { run(other, other_dirs, candidate_); });
     if (perturb_) perturb_(name, other, other_dirs);
+    if (name == "interior_upsampling") {
+        compare_outcomes(name, ref, other, ref_s, other_s);
+    } else {
+        compare_by_index(name, ref, other, ref_dirs, other_dirs, ref_s, other_s);
+    }
+    base_ = std::move(ref);
+    directions_ = std::move(ref_dirs);
+}
+
+void StageChain::compare_outcomes(const std::string& name, const PointCloud& ref,
+                                  const PointCloud& other, double ref_s, double other_s) {
+    StageTally tally(name, ref.positions, ref.origin);
+    const std::size_t before = base_.size();
+    for (std::size_t i = 0; i < before && i < other.size(); ++i) {
+        tally.add(Quantity::kPosition, i, (ref.positions[i] - other.positions[i]).norm() * 1e3,
+                  position_tolerance_mm(), ref.world(i), other.world(i));
+    }
+    const UpsamplingOutcome ref_outcome = measure_upsampling_outcome(ref, before);
+    const UpsamplingOutcome other_outcome = measure_upsampling_outcome(other, before);
+    const double gamma = p_.upsampling.gamma;
+    const std::string why = compare_upsampling_outcomes(
+        ref_outcome, other_outcome, p_.upsampling.min_separation * gamma, p_.upsampling.gamma_max);
+    if (!why.empty()) tally.fail(why);
+    StageComparison row = tally.finish(ref_s, other_s);
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "compared by outcome (colour passes): inserted %zu, reference %zu; closest "
+                  "pair %.3f m",
+                  other_outcome.inserted, ref_outcome.inserted, other_outcome.closest_pair);
+    row.note = why.empty() ? note : why;
+    rows_.push_back(row);
+}
+
+void StageChain::compare_by_index(const std::string& name, const PointCloud& ref,
+                                  const PointCloud& other,
+                                  const std::vector<Eigen::Vector3d>& ref_dirs,
+                                  const std::vector<Eigen::Vector3d>& other_dirs, double ref_s,
+                                  double other_s) {
     StageTally tally(name, ref.positions, ref.origin);
     if (ref.size() != other.size()) {
         tally.fail("reference inserted " + std::to_string(ref.size() - base_.size()) +
@@ -333,8 +381,6 @@ void StageChain::upsampling(const std::string& name, bool enhance) {
         }
     }
     rows_.push_back(tally.finish(ref_s, other_s));
-    base_ = std::move(ref);
-    directions_ = std::move(ref_dirs);
 }
 
 }  // namespace

@@ -8,11 +8,10 @@
 namespace lidar_refine::cli {
 namespace {
 
-// The up-sampling passes of the OpenCL backend call the host's code (opencl_backend.cpp), so
-// their rows compare one implementation with itself; the output says so.
+// Boundary up-sampling and feature enhancing on the OpenCL backend call the host's code
+// (opencl_backend.cpp), so their rows compare one implementation with itself; the output says so.
 bool is_upsampling(const std::string& stage) {
-    return stage == "interior_upsampling" || stage == "boundary_upsampling" ||
-           stage == "feature_enhancing";
+    return stage == "boundary_upsampling" || stage == "feature_enhancing";
 }
 
 std::string cell(const QuantityStats& stats, bool p999) {
@@ -148,8 +147,8 @@ void print_validation_table(std::FILE* out, const ValidationInput& input,
     for (const StageComparison& stage : result.stages) {
         if (is_upsampling(stage.name)) {
             std::fprintf(out,
-                         "(host): the OpenCL backend runs the up-sampling passes with the host's "
-                         "code; those rows compare it with itself\n");
+                         "(host): the OpenCL backend runs boundary up-sampling and feature "
+                         "enhancing with the host's code; those rows compare it with itself\n");
             break;
         }
     }

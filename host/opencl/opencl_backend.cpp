@@ -17,10 +17,6 @@ OpenClBackend::OpenClBackend(const OpenClOptions& options)
 
 std::string OpenClBackend::name() const { return "opencl (" + session_.device().info().name + ")"; }
 
-PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule& rule) {
-    return host_upsampling_.upsample_interior(cloud, rule);
-}
-
 PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
                                             std::vector<Eigen::Vector3d>& directions,
                                             const GapFillRule& rule) {

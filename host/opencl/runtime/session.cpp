@@ -29,11 +29,12 @@ Session::Session(const OpenClOptions& options)
     check(code, "clCreateCommandQueue");
 }
 
-cl_kernel Session::kernel(const std::string& name) {
-    auto found = kernels_.find(name);
+cl_kernel Session::kernel(const std::string& name, const std::string& options) {
+    auto key = std::make_pair(name, options);
+    auto found = kernels_.find(key);
     if (found != kernels_.end()) return found->second.get();
     cl_int code = CL_SUCCESS;
-    KernelHandle created(clCreateKernel(device_->program(name, ""), name.c_str(), &code));
+    KernelHandle created(clCreateKernel(device_->program(name, options), name.c_str(), &code));
     check(code, "clCreateKernel");
     std::size_t limit = 0;
     check(clGetKernelWorkGroupInfo(created.get(), device_->device(), CL_KERNEL_WORK_GROUP_SIZE,
@@ -44,7 +45,7 @@ cl_kernel Session::kernel(const std::string& name) {
                                " exceeds the limit " + std::to_string(limit) + " of kernel '" +
                                name + "' on " + device_->info().full_name());
     }
-    return kernels_.emplace(name, std::move(created)).first->second.get();
+    return kernels_.emplace(std::move(key), std::move(created)).first->second.get();
 }
 
 void Session::enqueue(cl_kernel kernel, std::size_t count) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "lidar_refine/opencl.hpp"
 #include "opencl/runtime/cl_handle.hpp"
@@ -28,8 +29,9 @@ class Session {
     DeviceContext& device() const { return *device_; }
     std::size_t work_group_size() const { return work_group_size_; }
 
-    /// The kernel named after kernels/`name`.cl, from the program cache (built on first use).
-    cl_kernel kernel(const std::string& name);
+    /// The kernel named after kernels/`name`.cl, from the program cache (built on first use);
+    /// `options` are extra build options (`-D` limits), part of the cache key.
+    cl_kernel kernel(const std::string& name, const std::string& options = "");
 
     /// Enqueues `kernel` over `count` work-items, one per point: the global size is `count`
     /// rounded up to the work-group size, and kernels return early for ids >= count.
@@ -42,7 +44,7 @@ class Session {
     std::shared_ptr<DeviceContext> device_;
     QueueHandle queue_;
     std::size_t work_group_size_;
-    std::map<std::string, KernelHandle> kernels_;
+    std::map<std::pair<std::string, std::string>, KernelHandle> kernels_;
 };
 
 }  // namespace lidar_refine::opencl
