@@ -51,12 +51,43 @@ std::string build_options(const Limits& limits) {
            " -DLR_MAX_TRIED=" + std::to_string(limits.tried);
 }
 
+// Writes one float component per slot at a time (`value(i, c)` of the point in slot_of[i]):
+// the host never holds more than one component of the slot fields.
+template <class Value>
+void upload_components(cl_command_queue queue, DeviceBuffer& buffer, std::size_t stride,
+                       int components, const std::vector<std::uint32_t>& slot_of,
+                       const Value& value) {
+    buffer.discard_and_resize(static_cast<std::size_t>(components) * stride);
+    std::vector<cl_float> component(stride);
+    for (int c = 0; c < components; ++c) {
+        std::fill(component.begin(), component.end(), 0.0f);
+        parallel_for_each_point(slot_of.size(),
+                                [&](std::size_t i) { component[slot_of[i]] = value(i, c); });
+        buffer.write(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
+    }
+}
+
+// Reads the slot fields back one component at a time into `out` (one entry per slot of
+// `slots`): component c of a slot added to out[k][c % 3], so that hi and lo sum up.
+void download_components(cl_command_queue queue, const DeviceBuffer& buffer, std::size_t stride,
+                         int components, const std::vector<std::size_t>& slots,
+                         std::vector<Eigen::Vector3d>& out) {
+    out.assign(slots.size(), Eigen::Vector3d::Zero());
+    std::vector<cl_float> component(stride);
+    for (int c = 0; c < components; ++c) {
+        buffer.read(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
+        parallel_for_each_point(slots.size(), [&](std::size_t k) {
+            out[k][c % 3] += static_cast<double>(component[slots[k]]);
+        });
+    }
+}
+
 // Appends the points the passes inserted (slots past each cell's own points, cell by cell) with
 // the attributes of their nearest original point, and returns the summed counters.
-PassCounts append_inserted(PointCloud& cloud, const ColourGrid& grid,
-                           const std::vector<cl_int>& count, const std::vector<cl_float>& positions,
-                           const std::vector<cl_float>& normals,
-                           const std::vector<cl_int>& counters, PointLabel label) {
+PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud, const ColourGrid& grid,
+                           const std::vector<cl_int>& count, const DeviceBuffer& positions,
+                           const DeviceBuffer& normals, const std::vector<cl_int>& counters,
+                           PointLabel label) {
     const std::size_t stride = grid.slot_count();
     std::vector<std::size_t> slots;
     for (std::size_t c = 0; c < grid.cell_count(); ++c) {
@@ -66,7 +97,9 @@ PassCounts append_inserted(PointCloud& cloud, const ColourGrid& grid,
             slots.push_back(start + k);
         }
     }
-    std::vector<Eigen::Vector3d> points(slots.size()), point_normals(slots.size());
+    std::vector<Eigen::Vector3d> points, point_normals;
+    download_components(queue, positions, stride, 6, slots, points);
+    download_components(queue, normals, stride, 3, slots, point_normals);
     std::vector<std::size_t> nearest(slots.size());
     const PointIndex originals(
         {cloud.positions.begin(),
@@ -75,12 +108,6 @@ PassCounts append_inserted(PointCloud& cloud, const ColourGrid& grid,
     parallel_for_chunks(slots.size(), [&](std::size_t begin, std::size_t end) {
         std::vector<Neighbour> found;
         for (std::size_t k = begin; k < end; ++k) {
-            const std::size_t s = slots[k];
-            for (int c = 0; c < 3; ++c) {
-                points[k][c] = static_cast<double>(positions[c * stride + s]) +
-                               static_cast<double>(positions[(3 + c) * stride + s]);
-                point_normals[k][c] = normals[c * stride + s];
-            }
             point_normals[k].normalize();
             originals.knn_search(points[k], 1, found);
             nearest[k] = found.front().index;
@@ -129,28 +156,24 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
         cl_context context = session_.context();
 
         // Slot fields: positions hi/lo, normals, visit flags; empty slots zero.
-        std::vector<cl_float> positions(6 * stride, 0.0f), normals(3 * stride, 0.0f);
-        std::vector<cl_uchar> flags(stride, 0);
         const auto& slot_of = grid.slot_of_point();
-        parallel_for_each_point(n, [&](std::size_t i) {
-            const std::size_t s = slot_of[i];
-            for (int c = 0; c < 3; ++c) {
-                const double value = cloud.positions[i][c];
-                const auto hi = static_cast<float>(value);
-                positions[c * stride + s] = hi;
-                positions[(3 + c) * stride + s] = static_cast<float>(value - hi);
-                normals[c * stride + s] = static_cast<float>(cloud.normals[i][c]);
-            }
-            flags[s] = visit[i];
-        });
         Buffer<cl_float> positions_dev(context), normals_dev(context);
+        upload_components(queue, positions_dev, stride, 6, slot_of, [&](std::size_t i, int c) {
+            const double value = cloud.positions[i][c % 3];
+            const auto hi = static_cast<float>(value);
+            return c < 3 ? hi : static_cast<float>(value - static_cast<double>(hi));
+        });
+        upload_components(queue, normals_dev, stride, 3, slot_of, [&](std::size_t i, int c) {
+            return static_cast<float>(cloud.normals[i][c]);
+        });
+        std::vector<cl_uchar> flags(stride, 0);
+        for (std::size_t i = 0; i < n; ++i) flags[slot_of[i]] = visit[i];
         Buffer<cl_uchar> flags_dev(context);
+        flags_dev.upload(queue, flags);
+        flags = {};
         Buffer<cl_int> start_dev(context), capacity_dev(context), count_dev(context),
             block_dev(context), colours_dev(context), counters_dev(context), status_dev(context);
         Buffer<cl_float> corner_dev(context);
-        positions_dev.upload(queue, positions);
-        normals_dev.upload(queue, normals);
-        flags_dev.upload(queue, flags);
         start_dev.upload(queue, grid.start());
         capacity_dev.upload(queue, grid.capacity());
         count_dev.upload(queue, grid.count());
@@ -159,10 +182,6 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
         colours_dev.upload(queue, grid.colour_cells());
         counters_dev.upload(queue, std::vector<cl_int>(4 * cells, 0));
         status_dev.upload(queue, std::vector<cl_int>(2, 0));
-        // The host copies are not needed again: the result comes back from the device.
-        positions = {};
-        normals = {};
-        flags = {};
 
         cl_kernel kernel = session_.kernel("interior_upsampling", build_options(limits));
         const double sigma_f = rule.radius_max / 2.0;
@@ -230,9 +249,8 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
             if (overflow & kOverflowOutside) ++limits.room.ring;
             continue;
         }
-        return append_inserted(cloud, grid, count_dev.download(queue),
-                               positions_dev.download(queue), normals_dev.download(queue),
-                               counters_dev.download(queue), rule.label);
+        return append_inserted(queue, cloud, grid, count_dev.download(queue), positions_dev,
+                               normals_dev, counters_dev.download(queue), rule.label);
     }
 }
 
