@@ -15,9 +15,9 @@
  * none there (nothing lies in it).
  *
  * Limits, compiled in by the host: LR_MAX_NEIGHBOURS (points within gamma_max of a visited
- * point) and LR_MAX_TRIED (gaps one visit tries; the serial rule allows 8 (cap + 1)). A visit that would pass one, or
- * insert into a full or missing cell, sets a bit of *overflow and stops its work-item; the host
- * then runs the whole pass again with more room, so nothing is dropped. */
+ * point) and LR_MAX_TRIED (gaps one visit tries; the serial rule allows 8 (cap + 1)). A visit that
+ * would pass one, or insert into a full or missing cell, sets a bit of *overflow and stops its
+ * work-item; the host then runs the whole pass again with more room, so nothing is dropped. */
 #include "common.clh"
 
 #define LR_OVERFLOW_PRIVATE 1 /* LR_MAX_NEIGHBOURS or LR_MAX_TRIED */
@@ -38,9 +38,9 @@ typedef struct {
     __global int* count;
     __global const int* block;
     int stride;
-    int cell;     /* the work-item's cell */
+    int cell;      /* the work-item's cell */
     float4 corner; /* its corner: x hi, x lo, y hi, y lo */
-    float width;  /* cell width, metres */
+    float width;   /* cell width, metres */
 } Grid;
 
 typedef struct {
@@ -153,15 +153,13 @@ inline float2 surface_offsets(const Grid* g, const Rule* rule, float3 base, floa
                 const float d = lr_dot3(offset, offset);
                 if (!(d <= r_sq)) continue;
                 const float3 n_i = slot_normal(g, s);
-                const float w_p =
-                    lr_bilateral_weight(d, rule->inv_sigma_f_sq, 1.0f - lr_dot3(n_p, n_i),
-                                        rule->inv_g_scale);
+                const float w_p = lr_bilateral_weight(d, rule->inv_sigma_f_sq,
+                                                      1.0f - lr_dot3(n_p, n_i), rule->inv_g_scale);
                 weighted_p += w_p * lr_dot3(offset, n_p);
                 weights_p += w_p;
                 if (has_q) {
-                    const float w_q =
-                        lr_bilateral_weight(d, rule->inv_sigma_f_sq, 1.0f - lr_dot3(n_q, n_i),
-                                            rule->inv_g_scale);
+                    const float w_q = lr_bilateral_weight(
+                        d, rule->inv_sigma_f_sq, 1.0f - lr_dot3(n_q, n_i), rule->inv_g_scale);
                     weighted_q += w_q * lr_dot3(offset, n_q);
                     weights_q += w_q;
                 }
@@ -221,7 +219,8 @@ inline bool fill_point(const Grid* g, const Rule* rule, int p, volatile __global
     const float3 centre = slot_position(g, p);
     const float3 normal = slot_normal(g, p);
     /* tangent_frame of algorithm.md section 1 */
-    const float3 axis = fabs(normal.x) > 0.9f ? (float3)(0.0f, 1.0f, 0.0f) : (float3)(1.0f, 0.0f, 0.0f);
+    const float3 axis =
+        fabs(normal.x) > 0.9f ? (float3)(0.0f, 1.0f, 0.0f) : (float3)(1.0f, 0.0f, 0.0f);
     const float3 u = lr_normalise3_or_zero(axis - lr_dot3(axis, normal) * normal);
     const float3 v = lr_cross3(normal, u);
     counts->x += 1;
@@ -246,8 +245,8 @@ inline bool fill_point(const Grid* g, const Rule* rule, int p, volatile __global
         int rays = 0, shell_size = 0;
         for (int k = 0; k < n; ++k) {
             if (d2[k] <= rule->radius_sq) {
-                const float angle = projected_angle(slot_position(g, ids[k]) - centre, u, v,
-                                                    rule->coincident_sq);
+                const float angle =
+                    projected_angle(slot_position(g, ids[k]) - centre, u, v, rule->coincident_sq);
                 if (!isfinite(angle)) continue;
                 int at = rays;
                 while (at > 0 && (ray_angle[at - 1] > angle ||
@@ -320,7 +319,8 @@ inline bool fill_point(const Grid* g, const Rule* rule, int p, volatile __global
             const float angle = projected_angle(qp - centre, u, v, rule->coincident_sq);
             if (!gap_admits(angle, gap_start, gap_size, gap_from, rule->theta_min)) continue;
             const float distance = sqrt(d2[shell[k]]);
-            const float3 base = centre + fmin(distance / 2.0f, rule->radius) * (qp - centre) / distance;
+            const float3 base =
+                centre + fmin(distance / 2.0f, rule->radius) * (qp - centre) / distance;
             if (any_within(g, base, rule->min_separation)) continue;
             const float3 n_q = slot_normal(g, q);
             const float2 along = surface_offsets(g, rule, base, normal, n_q, is_unit_normal(n_q));
@@ -342,21 +342,16 @@ inline bool fill_point(const Grid* g, const Rule* rule, int p, volatile __global
     return true;
 }
 
-/* One colour pass: work-item k visits cell colour_cells[colour_offset + k]. counters: 4 per cell (visited,
- * inserted, capped, skipped gaps), added to; status[0]: overflow bits, status[1]: points
+/* One colour pass: work-item k visits cell colour_cells[colour_offset + k]. counters: 4 per cell
+ * (visited, inserted, capped, skipped gaps), added to; status[0]: overflow bits, status[1]: points
  * inserted by every pass so far. */
-__kernel void interior_upsampling(__global float* positions, __global float* normals,
-                                  __global uchar* flags, int stride,
-                                  __global const int* cell_start,
-                                  __global const int* cell_capacity, __global int* cell_count,
-                                  __global const int* cell_block,
-                                  __global const float* cell_corner,
-                                  __global const int* colour_cells, int colour_offset,
-                                  int colour_count,
-                                  __global int* counters, volatile __global int* status,
-                                  float cell_width, float radius, float radius_max, float theta_c,
-                                  float theta_min, float min_separation, float inv_sigma_f_sq,
-                                  float inv_g_scale, int cap) {
+__kernel void interior_upsampling(
+    __global float* positions, __global float* normals, __global uchar* flags, int stride,
+    __global const int* cell_start, __global const int* cell_capacity, __global int* cell_count,
+    __global const int* cell_block, __global const float* cell_corner,
+    __global const int* colour_cells, int colour_offset, int colour_count, __global int* counters,
+    volatile __global int* status, float cell_width, float radius, float radius_max, float theta_c,
+    float theta_min, float min_separation, float inv_sigma_f_sq, float inv_g_scale, int cap) {
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     Grid g;
