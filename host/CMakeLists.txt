@@ -44,6 +44,7 @@ set(opencl_sources
     opencl/boundary_direction_smoothing_opencl.cpp
     opencl/boundary_position_smoothing_opencl.cpp
     opencl/colour_grid.cpp
+    opencl/colour_passes.cpp
     opencl/interior_follow_opencl.cpp
     opencl/interior_upsampling_opencl.cpp
     opencl/normal_estimation_opencl.cpp
@@ -63,7 +64,7 @@ set(opencl_sources
 set(kernel_files
     best_plane.cl boundary_detection.cl boundary_direction_estimation.cl
     boundary_direction_smoothing.cl boundary_position_smoothing.cl interior_follow.cl
-    interior_upsampling.cl
+    interior_upsampling.cl colour_pass.clh
     normal_estimation.cl normal_smoothing.cl position_smoothing.cl common.clh eigen3.clh
     shared_types.h)
 list(TRANSFORM kernel_files PREPEND "${PROJECT_SOURCE_DIR}/kernels/")

@@ -52,8 +52,20 @@ void write_upsampling(JsonWriter& json, const UpsamplingReport& u, const char* s
         .field("visited", u.visited)
         .field("inserted", u.inserted)
         .field("capped", u.capped)
-        .field("skipped_gaps", u.skipped_gaps)
-        .end_object();
+        .field("skipped_gaps", u.skipped_gaps);
+    // The engine's sweeps; absent where the pass ran serially.
+    if (!u.rounds.empty()) {
+        json.begin_array("rounds");
+        for (const UpsamplingRound& round : u.rounds) {
+            json.begin_object()
+                .field("launches", round.launches)
+                .field("inserted", round.inserted)
+                .field("seconds", round.seconds)
+                .end_object();
+        }
+        json.end_array();
+    }
+    json.end_object();
 }
 
 }  // namespace

@@ -54,6 +54,7 @@ struct PassCounts {
     std::size_t inserted = 0;      ///< points appended
     std::size_t capped = 0;        ///< visited points that reached the cap
     std::size_t skipped_gaps = 0;  ///< open gaps left open: no acceptable end point
+    std::vector<UpsamplingRound> rounds;  ///< the engine's sweeps (empty: serial)
 
     PassCounts& operator+=(const PassCounts& other);
 };

@@ -65,6 +65,7 @@ UpsamplingReport make_report(const std::string& name, const PassCounts& counts, 
     report.inserted = counts.inserted;
     report.capped = counts.capped;
     report.skipped_gaps = counts.skipped_gaps;
+    report.rounds = counts.rounds;
     report.seconds = seconds;
     return report;
 }
@@ -76,6 +77,7 @@ PassCounts& PassCounts::operator+=(const PassCounts& other) {
     inserted += other.inserted;
     capped += other.capped;
     skipped_gaps += other.skipped_gaps;
+    rounds.insert(rounds.end(), other.rounds.begin(), other.rounds.end());
     return *this;
 }
 

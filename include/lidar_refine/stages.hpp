@@ -135,6 +135,14 @@ BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
 std::size_t push_boundary_outward(PointCloud& cloud, const std::vector<Eigen::Vector3d>& directions,
                                   const BoundaryPushParams& params);
 
+/// One sweep of the engine's colour passes (docs/decisions.md, "Engine up-sampling: colour
+/// passes"): 9 launches, one per colour.
+struct UpsamplingRound {
+    std::size_t launches = 0;  ///< kernel launches
+    std::size_t inserted = 0;  ///< points this sweep appended
+    double seconds = 0.0;      ///< wall-clock time of the sweep
+};
+
 /// What one up-sampling pass did.
 struct UpsamplingReport {
     std::string name;              ///< "interior_upsampling", "boundary_upsampling", ...
@@ -143,6 +151,9 @@ struct UpsamplingReport {
     std::size_t capped = 0;        ///< visited points that reached max_insertions_per_point
     std::size_t skipped_gaps = 0;  ///< open gaps left open: no acceptable end point
     double seconds = 0.0;          ///< wall-clock time, search structures included
+    /// The engine's sweeps in order (empty where the pass ran serially); a pass that ran out
+    /// of room and ran again reports the sweeps of its last run.
+    std::vector<UpsamplingRound> rounds;
 };
 
 /// algorithm.md 3.1 (paper 5.1): interior gap filling. One pass over the interior points (label

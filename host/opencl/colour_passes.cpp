@@ -1,0 +1,305 @@
+// The colour passes of the engine's up-sampling (docs/decisions.md, "Engine up-sampling: colour
+// passes"). A sweep runs the 9 colours in order; a point inserted into a cell whose colour already
+// ran waits for the next sweep; sweeps repeat until one inserts nothing. A run that overflows its
+// room (a cell's slots, the private arrays, the grid's extent) is run again from the start with
+// more, so what comes out never depends on the room. The inserted points are appended in slot order
+// (by cell, then as each cell received them), with the attributes of their nearest original point.
+
+#include "opencl/colour_passes.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "core/timing.hpp"
+#include "lidar_refine/error.hpp"
+#include "neighbours/neighbours.hpp"
+#include "opencl/colour_grid.hpp"
+#include "pipeline/progress_meter.hpp"
+
+namespace lidar_refine::opencl {
+namespace {
+
+// kernels/colour_pass.clh's status bits.
+constexpr cl_int kOverflowPrivate = 1;
+constexpr cl_int kOverflowCapacity = 2;
+constexpr cl_int kOverflowOutside = 4;
+constexpr cl_uchar kSlotVisit = 1;
+
+// The private arrays a visit starts with; doubled on overflow up to the largest.
+constexpr int kStartNeighbours = 128;
+constexpr int kMostNeighbours = 8192;
+constexpr int kStartTried = 64;
+// Reruns for room at most: each doubles something, so this is far past any real cloud.
+constexpr int kMostRuns = 24;
+
+struct Limits {
+    int neighbours = kStartNeighbours;
+    int tried = kStartTried;
+    ColourGridRoom room;
+};
+
+std::string build_options(const Limits& limits) {
+    return "-DLR_MAX_NEIGHBOURS=" + std::to_string(limits.neighbours) +
+           " -DLR_MAX_TRIED=" + std::to_string(limits.tried);
+}
+
+// Writes one float component per slot at a time (`value(i, c)` of the point in slot_of[i]):
+// the host never holds more than one component of the slot fields.
+template <class Value>
+void upload_components(cl_command_queue queue, DeviceBuffer& buffer, std::size_t stride,
+                       int components, const std::vector<std::uint32_t>& slot_of,
+                       const Value& value) {
+    buffer.discard_and_resize(static_cast<std::size_t>(components) * stride);
+    std::vector<cl_float> component(stride);
+    for (int c = 0; c < components; ++c) {
+        std::fill(component.begin(), component.end(), 0.0f);
+        parallel_for_each_point(slot_of.size(),
+                                [&](std::size_t i) { component[slot_of[i]] = value(i, c); });
+        buffer.write(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
+    }
+}
+
+// Reads the slot fields back one component at a time into `out` (one entry per slot of
+// `slots`): component c of a slot added to out[k][c % 3], so that hi and lo sum up.
+void download_components(cl_command_queue queue, const DeviceBuffer& buffer, std::size_t stride,
+                         int components, const std::vector<std::size_t>& slots,
+                         std::vector<Eigen::Vector3d>& out) {
+    out.assign(slots.size(), Eigen::Vector3d::Zero());
+    std::vector<cl_float> component(stride);
+    for (int c = 0; c < components; ++c) {
+        buffer.read(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
+        parallel_for_each_point(slots.size(), [&](std::size_t k) {
+            out[k][c % 3] += static_cast<double>(component[slots[k]]);
+        });
+    }
+}
+
+// The device's slot fields.
+struct SlotBuffers {
+    explicit SlotBuffers(cl_context context)
+        : positions(context),
+          normals(context),
+          directions(context),
+          roof_blocks(context),
+          on_line(context),
+          flags(context) {}
+    Buffer<cl_float> positions, normals, directions;
+    Buffer<cl_int> roof_blocks;
+    Buffer<cl_uchar> on_line, flags;
+};
+
+// Writes a one-byte or int field, one entry per slot (`value(i)` for the point in slot_of[i];
+// empty slots zero).
+template <class T, class Value>
+void upload_slots(cl_command_queue queue, Buffer<T>& buffer, std::size_t stride,
+                  const std::vector<std::uint32_t>& slot_of, const Value& value) {
+    std::vector<T> slots(stride, T{0});
+    for (std::size_t i = 0; i < slot_of.size(); ++i) slots[slot_of[i]] = value(i);
+    buffer.upload(queue, slots);
+}
+
+// Appends the points the passes inserted (slots past each cell's own points, cell by cell) with
+// the attributes of their nearest original point (line passes: the direction and roof block
+// the kernel gave), and returns the summed counters.
+PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
+                           std::vector<Eigen::Vector3d>* directions, const ColourGrid& grid,
+                           const std::vector<cl_int>& count, const SlotBuffers& buffers,
+                           const std::vector<cl_int>& counters, const ColourPassStage& stage) {
+    const std::size_t stride = grid.slot_count();
+    std::vector<std::size_t> slots;
+    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
+        const auto start = static_cast<std::size_t>(grid.start()[c]);
+        for (auto k = static_cast<std::size_t>(grid.count()[c]);
+             k < static_cast<std::size_t>(count[c]); ++k) {
+            slots.push_back(start + k);
+        }
+    }
+    std::vector<Eigen::Vector3d> points, point_normals, point_directions;
+    download_components(queue, buffers.positions, stride, 6, slots, points);
+    download_components(queue, buffers.normals, stride, 3, slots, point_normals);
+    std::vector<cl_int> point_blocks;
+    if (stage.lines) {
+        download_components(queue, buffers.directions, stride, 3, slots, point_directions);
+        const std::vector<cl_int> blocks = buffers.roof_blocks.download(queue);
+        for (const std::size_t s : slots) point_blocks.push_back(blocks[s]);
+    }
+    std::vector<std::size_t> nearest(slots.size());
+    const PointIndex originals(
+        {cloud.positions.begin(),
+         cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count)},
+        SearchSpace::k3d);
+    parallel_for_chunks(slots.size(), [&](std::size_t begin, std::size_t end) {
+        std::vector<Neighbour> found;
+        for (std::size_t k = begin; k < end; ++k) {
+            point_normals[k].normalize();
+            if (stage.lines) point_directions[k].normalize();
+            originals.knn_search(points[k], 1, found);
+            nearest[k] = found.front().index;
+        }
+    });
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+        append_inserted_point(cloud, points[k], point_normals[k], stage.label, nearest[k]);
+        if (stage.lines) {
+            if (!cloud.roof_blocks.empty()) cloud.roof_blocks.back() = point_blocks[k];
+            directions->push_back(point_directions[k]);
+        }
+    }
+    PassCounts counts;
+    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
+        counts.visited += static_cast<std::size_t>(counters[4 * c]);
+        counts.inserted += static_cast<std::size_t>(counters[4 * c + 1]);
+        counts.capped += static_cast<std::size_t>(counters[4 * c + 2]);
+        counts.skipped_gaps += static_cast<std::size_t>(counters[4 * c + 3]);
+    }
+    return counts;
+}
+
+}  // namespace
+
+bool is_unit_vector(const Eigen::Vector3d& v) {
+    return v.allFinite() && std::abs(v.squaredNorm() - 1.0) < 1e-6;
+}
+
+void require_original_points(const PointCloud& cloud) {
+    if (cloud.original_count == 0 || cloud.original_count > cloud.size()) {
+        throw InputError("upsample: the cloud claims " + std::to_string(cloud.original_count) +
+                         " original points of " + std::to_string(cloud.size()) +
+                         " (needs at least one)");
+    }
+}
+
+PassCounts run_colour_passes(Session& session, PointCloud& cloud,
+                             std::vector<Eigen::Vector3d>* directions,
+                             const ColourPassStage& stage) {
+    require_original_points(cloud);
+    const std::size_t n = cloud.size();
+    if (stage.lines) directions->resize(n, Eigen::Vector3d::Zero());
+    const double width = stage.width;
+    Limits limits;
+    ProgressMeter meter(stage.progress, std::chrono::milliseconds(250), 1);
+    for (int run = 0;; ++run) {
+        const ColourGrid grid(cloud.positions, width, limits.room);
+        const std::size_t stride = grid.slot_count();
+        const std::size_t cells = grid.cell_count();
+        cl_command_queue queue = session.queue();
+        cl_context context = session.context();
+
+        // Slot fields: positions hi/lo, normals, visit flags, the line fields (placeholders
+        // of one element for the other passes); empty slots zero.
+        const auto& slot_of = grid.slot_of_point();
+        SlotBuffers slots(context);
+        upload_components(queue, slots.positions, stride, 6, slot_of, [&](std::size_t i, int c) {
+            const double value = cloud.positions[i][c % 3];
+            const auto hi = static_cast<float>(value);
+            return c < 3 ? hi : static_cast<float>(value - static_cast<double>(hi));
+        });
+        upload_components(queue, slots.normals, stride, 3, slot_of, [&](std::size_t i, int c) {
+            return static_cast<float>(cloud.normals[i][c]);
+        });
+        upload_slots(queue, slots.flags, stride, slot_of, [&](std::size_t i) {
+            return static_cast<cl_uchar>(stage.visit[i] != 0 ? kSlotVisit : 0);
+        });
+        if (stage.lines) {
+            upload_components(
+                queue, slots.directions, stride, 3, slot_of,
+                [&](std::size_t i, int c) { return static_cast<float>((*directions)[i][c]); });
+            upload_slots(queue, slots.roof_blocks, stride, slot_of,
+                         [&](std::size_t i) { return static_cast<cl_int>(cloud.roof_blocks[i]); });
+            upload_slots(queue, slots.on_line, stride, slot_of, [&](std::size_t i) {
+                return static_cast<cl_uchar>(is_boundary(cloud.labels[i]) ? 1 : 0);
+            });
+        } else {
+            slots.directions.upload(queue, std::vector<cl_float>(1, 0.0f));
+            slots.roof_blocks.upload(queue, std::vector<cl_int>(1, 0));
+            slots.on_line.upload(queue, std::vector<cl_uchar>(1, 0));
+        }
+        Buffer<cl_int> start_dev(context), capacity_dev(context), count_dev(context),
+            block_dev(context), colours_dev(context), counters_dev(context), status_dev(context);
+        Buffer<cl_float> corner_dev(context);
+        start_dev.upload(queue, grid.start());
+        capacity_dev.upload(queue, grid.capacity());
+        count_dev.upload(queue, grid.count());
+        block_dev.upload(queue, grid.block());
+        corner_dev.upload(queue, grid.corner());
+        colours_dev.upload(queue, grid.colour_cells());
+        counters_dev.upload(queue, std::vector<cl_int>(4 * cells, 0));
+        status_dev.upload(queue, std::vector<cl_int>(2, 0));
+
+        cl_kernel kernel = session.kernel(stage.kernel, build_options(limits));
+        auto launch = [&](int colour) {
+            const std::size_t offset = grid.colour_offset(colour);
+            const std::size_t count = grid.colour_offset(colour + 1) - offset;
+            KernelArgs args(kernel);
+            args.buffer(slots.positions)
+                .buffer(slots.normals)
+                .buffer(slots.directions)
+                .buffer(slots.roof_blocks)
+                .buffer(slots.on_line)
+                .buffer(slots.flags)
+                .value(static_cast<std::int32_t>(stride))
+                .buffer(start_dev)
+                .buffer(capacity_dev)
+                .buffer(count_dev)
+                .buffer(block_dev)
+                .buffer(corner_dev)
+                .buffer(colours_dev)
+                .value(static_cast<std::int32_t>(offset))
+                .value(static_cast<std::int32_t>(count))
+                .value(static_cast<float>(width))
+                .buffer(counters_dev)
+                .buffer(status_dev);
+            stage.arguments(args);
+            session.enqueue(kernel, count);
+        };
+        cl_int overflow = 0, inserted_before = 0;
+        std::vector<UpsamplingRound> rounds;
+        for (std::size_t sweep = 0;; ++sweep) {
+            const auto sweep_start = Clock::now();
+            for (int colour = 0; colour < ColourGrid::kColours; ++colour) {
+                launch(colour);
+                meter.update((static_cast<double>(sweep) + (colour + 1) / 9.0) /
+                             (static_cast<double>(sweep) + 2.0));
+            }
+            const std::vector<cl_int> status = status_dev.download(queue);
+            rounds.push_back({static_cast<std::size_t>(ColourGrid::kColours),
+                              static_cast<std::size_t>(status[1] - inserted_before),
+                              seconds_since(sweep_start)});
+            overflow = status[0];
+            if (overflow != 0 || status[1] == inserted_before) break;
+            inserted_before = status[1];
+        }
+        if (overflow != 0) {
+            if (run + 1 >= kMostRuns) {
+                throw Error(stage.kernel + ": the engine ran out of room " +
+                            std::to_string(kMostRuns) + " times (overflow bits " +
+                            std::to_string(overflow) + ")");
+            }
+            if (overflow & kOverflowPrivate) {
+                if (limits.neighbours >= kMostNeighbours) {
+                    throw Error(stage.kernel + ": more than " + std::to_string(kMostNeighbours) +
+                                " points lie within reach of one point; the engine's "
+                                "kernel holds no more (refine with --backend serial)");
+                }
+                limits.neighbours *= 2;
+                limits.tried *= 2;
+            }
+            if (overflow & kOverflowCapacity) {
+                limits.room.per_point *= 2.0;
+                limits.room.per_cell *= 2;
+            }
+            if (overflow & kOverflowOutside) ++limits.room.ring;
+            continue;
+        }
+        PassCounts counts =
+            append_inserted(queue, cloud, directions, grid, count_dev.download(queue), slots,
+                            counters_dev.download(queue), stage);
+        counts.rounds = std::move(rounds);
+        return counts;
+    }
+}
+
+}  // namespace lidar_refine::opencl

@@ -1,0 +1,50 @@
+#pragma once
+// The host side of the engine's up-sampling passes (docs/decisions.md, "Engine up-sampling:
+// colour passes"; kernels/colour_pass.clh): the slot grid on the device, sweeps of 9 colour
+// launches until one inserts nothing, a rerun with more room whenever a run overflows, and the
+// inserted points appended to the cloud. Each pass (interior, boundary) gives its kernel, its
+// cell width, which points it visits and its own kernel arguments.
+
+#include <CL/cl.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lidar_refine/point_cloud.hpp"
+#include "opencl/runtime/kernel_args.hpp"
+#include "opencl/runtime/session.hpp"
+#include "pipeline/compute_backend.hpp"
+
+namespace lidar_refine::opencl {
+
+struct ColourPassStage {
+    std::string kernel;  ///< kernels/<kernel>.cl, its kernel of that name
+    /// Cell width, metres: at least how far from a visited point (in x-y) its visit reads or
+    /// writes.
+    double width = 0.0;
+    /// Line passes: slots carry boundary directions, roof blocks and on-line flags (boundary
+    /// labels), and inserted points take the visited point's direction and roof block.
+    bool lines = false;
+    PointLabel label = PointLabel::kInsertedInterior;  ///< of the inserted points
+    std::vector<cl_uchar> visit;  ///< per cloud point: 1 when the pass visits it
+    /// Sets the kernel's own arguments, after the common ones of LR_COLOUR_PASS_ARGUMENTS.
+    std::function<void(KernelArgs&)> arguments;
+    PassProgress progress;
+};
+
+/// Runs `stage` on `cloud` (normals set; labels and, for line passes, roof blocks and
+/// `directions`, which grow with the cloud). Returns the counts, with one round per sweep.
+/// Throws Error when a point has more neighbours than the kernel's largest private arrays.
+PassCounts run_colour_passes(Session& session, PointCloud& cloud,
+                             std::vector<Eigen::Vector3d>* directions,
+                             const ColourPassStage& stage);
+
+/// Whether a normal or direction is a unit vector within 1e-6 (the reference's test).
+bool is_unit_vector(const Eigen::Vector3d& v);
+
+/// The reference's check of the cloud's original count (InputError).
+void require_original_points(const PointCloud& cloud);
+
+}  // namespace lidar_refine::opencl
