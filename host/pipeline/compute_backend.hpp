@@ -50,10 +50,10 @@ struct GapFillRule {
 
 /// What one gap-filling pass did.
 struct PassCounts {
-    std::size_t visited = 0;       ///< points whose neighbourhood was examined
-    std::size_t inserted = 0;      ///< points appended
-    std::size_t capped = 0;        ///< visited points that reached the cap
-    std::size_t skipped_gaps = 0;  ///< open gaps left open: no acceptable end point
+    std::size_t visited = 0;              ///< points whose neighbourhood was examined
+    std::size_t inserted = 0;             ///< points appended
+    std::size_t capped = 0;               ///< visited points that reached the cap
+    std::size_t skipped_gaps = 0;         ///< open gaps left open: no acceptable end point
     std::vector<UpsamplingRound> rounds;  ///< the engine's sweeps (empty: serial)
 
     PassCounts& operator+=(const PassCounts& other);
