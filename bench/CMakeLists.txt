@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 set(bench_names bench_reference bench_upsampling)
 if(LIDAR_REFINE_WITH_OPENCL)
-    list(APPEND bench_names bench_opencl)
+    list(APPEND bench_names bench_opencl bench_upsampling_engine)
 endif()
 foreach(name IN LISTS bench_names)
     add_executable(${name} "${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp")

@@ -43,6 +43,7 @@ set(opencl_sources
     opencl/boundary_direction_estimation_opencl.cpp
     opencl/boundary_direction_smoothing_opencl.cpp
     opencl/boundary_position_smoothing_opencl.cpp
+    opencl/boundary_upsampling_opencl.cpp
     opencl/colour_grid.cpp
     opencl/colour_passes.cpp
     opencl/interior_follow_opencl.cpp
@@ -64,7 +65,7 @@ set(opencl_sources
 set(kernel_files
     best_plane.cl boundary_detection.cl boundary_direction_estimation.cl
     boundary_direction_smoothing.cl boundary_position_smoothing.cl interior_follow.cl
-    interior_upsampling.cl colour_pass.clh
+    interior_upsampling.cl boundary_upsampling.cl colour_pass.clh
     normal_estimation.cl normal_smoothing.cl position_smoothing.cl common.clh eigen3.clh
     shared_types.h)
 list(TRANSFORM kernel_files PREPEND "${PROJECT_SOURCE_DIR}/kernels/")

@@ -126,6 +126,8 @@ std::string format_refine_report(const RefineRun& run) {
             .field("step", "enhance")
             .field("interior_features", r.enhancing.interior_features)
             .field("boundary_features", r.enhancing.boundary_features)
+            // Not "seconds": it is part of interior_enhancing's, and scripts sum those.
+            .field("detection_seconds", r.enhancing.detection_seconds)
             .end_object();
         write_upsampling(json, r.enhancing.interior, "enhance");
         write_upsampling(json, r.enhancing.boundary, "enhance");

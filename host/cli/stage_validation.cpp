@@ -306,9 +306,9 @@ void StageChain::interior_follow(const PointCloud& moved) {
 }
 
 // An up-sampling pass grows the cloud. The points it had stay as they were on both sides. Interior
-// up-sampling on the engine visits the points in colour passes, another order than the
-// reference's, and is compared by outcome (pipeline/upsampling_outcome.hpp); the passes both
-// backends run with the host's code must hold the same points, by index.
+// and boundary up-sampling on the engine visit the points in colour passes, another order than
+// the reference's, and are compared by outcome (pipeline/upsampling_outcome.hpp); feature
+// enhancing, which both backends run with the host's code, must give the same points by index.
 void StageChain::upsampling(const std::string& name, bool enhance) {
     PointCloud ref = base_, other = base_;
     std::vector<Eigen::Vector3d> ref_dirs = directions_, other_dirs = directions_;
@@ -324,7 +324,7 @@ void StageChain::upsampling(const std::string& name, bool enhance) {
     const double ref_s = timed([&] { run(ref, ref_dirs, reference_); });
     const double other_s = timed([&] { run(other, other_dirs, candidate_); });
     if (perturb_) perturb_(name, other, other_dirs);
-    if (name == "interior_upsampling") {
+    if (name != "feature_enhancing") {
         compare_outcomes(name, ref, other, ref_s, other_s);
     } else {
         compare_by_index(name, ref, other, ref_dirs, other_dirs, ref_s, other_s);
@@ -344,8 +344,12 @@ void StageChain::compare_outcomes(const std::string& name, const PointCloud& ref
     const UpsamplingOutcome ref_outcome = measure_upsampling_outcome(ref, before);
     const UpsamplingOutcome other_outcome = measure_upsampling_outcome(other, before);
     const double gamma = p_.upsampling.gamma;
-    const std::string why = compare_upsampling_outcomes(
-        ref_outcome, other_outcome, p_.upsampling.min_separation * gamma, p_.upsampling.gamma_max);
+    // The line pass keeps half of gamma from every point (algorithm.md 3.2), the surface pass
+    // its minimum separation.
+    const double separation =
+        name == "boundary_upsampling" ? 0.5 * gamma : p_.upsampling.min_separation * gamma;
+    const std::string why = compare_upsampling_outcomes(ref_outcome, other_outcome, separation,
+                                                        p_.upsampling.gamma_max);
     if (!why.empty()) tally.fail(why);
     StageComparison row = tally.finish(ref_s, other_s);
     char note[160];

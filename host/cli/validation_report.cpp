@@ -8,11 +8,9 @@
 namespace lidar_refine::cli {
 namespace {
 
-// Boundary up-sampling and feature enhancing on the OpenCL backend call the host's code
-// (opencl_backend.cpp), so their rows compare one implementation with itself; the output says so.
-bool is_upsampling(const std::string& stage) {
-    return stage == "boundary_upsampling" || stage == "feature_enhancing";
-}
+// Feature enhancing on the OpenCL backend calls the host's code (opencl_backend.cpp), so its row
+// compares one implementation with itself; the output says so.
+bool is_upsampling(const std::string& stage) { return stage == "feature_enhancing"; }
 
 std::string cell(const QuantityStats& stats, bool p999) {
     if (!stats.measured) return "-";
@@ -147,8 +145,8 @@ void print_validation_table(std::FILE* out, const ValidationInput& input,
     for (const StageComparison& stage : result.stages) {
         if (is_upsampling(stage.name)) {
             std::fprintf(out,
-                         "(host): the OpenCL backend runs boundary up-sampling and feature "
-                         "enhancing with the host's code; those rows compare it with itself\n");
+                         "(host): the OpenCL backend runs feature enhancing with the host's "
+                         "code; that row compares it with itself\n");
             break;
         }
     }

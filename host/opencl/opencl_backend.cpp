@@ -17,12 +17,6 @@ OpenClBackend::OpenClBackend(const OpenClOptions& options)
 
 std::string OpenClBackend::name() const { return "opencl (" + session_.device().info().name + ")"; }
 
-PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
-                                            std::vector<Eigen::Vector3d>& directions,
-                                            const GapFillRule& rule) {
-    return host_upsampling_.upsample_boundary(cloud, directions, rule);
-}
-
 FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
                                               std::vector<Eigen::Vector3d>& directions,
                                               double detect_radius, double sigma_g,

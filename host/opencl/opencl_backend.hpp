@@ -79,9 +79,9 @@ class OpenClBackend final : public ComputeBackend {
                          std::vector<Eigen::Vector3d>& positions_out,
                          std::vector<std::uint8_t>& followed_out) override;
 
-    // Interior up-sampling in colour passes (interior_upsampling_opencl.cpp); boundary
-    // up-sampling and feature enhancing run the serial algorithm on the host for now
-    // (opencl_backend.cpp).
+    // Interior and boundary up-sampling in colour passes (interior_upsampling_opencl.cpp,
+    // boundary_upsampling_opencl.cpp); feature enhancing runs the serial algorithm on the host
+    // for now (opencl_backend.cpp).
     PassCounts upsample_interior(PointCloud& cloud, const GapFillRule& rule) override;
     PassCounts upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                  const GapFillRule& rule) override;
@@ -141,8 +141,8 @@ class OpenClBackend final : public ComputeBackend {
     Holders holders_;
     std::size_t prepared_count_ = 0;
     int prepared_stride_ = 0;
-    // Boundary up-sampling and feature enhancing have no kernels yet: they run the serial
-    // algorithm on the host, on the points the engine's interior pass gave.
+    // Feature enhancing has no kernels yet: it runs the serial algorithm on the host, on the
+    // points the engine's up-sampling gave.
     reference::ReferenceBackend host_upsampling_;
 };
 

@@ -137,6 +137,7 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
         const FeatureCounts counts = passes_of(backend).enhance_features(
             cloud, directions, params.gamma, degrees_to_radians(params.sigma_g_deg), rule, rule);
         report.interior_features = counts.interior_features;
+        report.detection_seconds = counts.detection_seconds;
         report.boundary_features = counts.boundary_features;
         report.interior = make_report("interior_enhancing", counts.interior,
                                       counts.detection_seconds + counts.interior_seconds);

@@ -210,6 +210,7 @@ struct EnhanceReport {
     UpsamplingReport interior;          ///< filling around the interior feature points
     UpsamplingReport boundary;          ///< filling along the boundary feature points
     double seconds = 0.0;               ///< detection and both fillings
+    double detection_seconds = 0.0;     ///< detection alone (part of interior.seconds)
 };
 
 /// algorithm.md 3.3 (paper 5.3): feature enhancing, after gap filling. Interior (non-boundary)

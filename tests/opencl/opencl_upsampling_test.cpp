@@ -1,9 +1,9 @@
-// The engine's interior up-sampling (kernels/interior_upsampling.cl, colour passes) against the
-// serial reference. The two visit the points in different orders, so they insert different
-// points; what must agree is the outcome (algorithm.md section 4, validation): the count within
-// 5%, the same coverage at gamma, the same spacing uniformity, no two points closer than the
-// minimum separation, nothing farther from the originals than the reference goes, and on noisy
-// inputs with clutter nothing that the reference would not have. Determinism across runs,
+// The engine's up-sampling (kernels/interior_upsampling.cl and boundary_upsampling.cl, colour
+// passes) against the serial reference. The two visit the points in different orders, so they
+// insert different points; what must agree is the outcome (algorithm.md section 4, validation): the
+// count within 5%, the same coverage at gamma, the same spacing uniformity, no two points closer
+// than the minimum separation, nothing farther from the originals than the reference goes, and on
+// noisy inputs with clutter nothing that the reference would not have. Determinism across runs,
 // thread counts and work-group sizes is in opencl_determinism_test.cpp.
 
 #include <gtest/gtest.h>
@@ -29,13 +29,15 @@ namespace {
 struct Prepared {
     PointCloud cloud;
     RefineParams params;
+    std::vector<Eigen::Vector3d> directions;
 };
 
 Prepared prepare(PointCloud cloud) {
     const double s = estimate_spacing(cloud, RefineParams{}.spacing).spacing;
-    Prepared prepared{std::move(cloud), RefineParams{}.resolve(s)};
+    Prepared prepared{std::move(cloud), RefineParams{}.resolve(s), {}};
     const auto reference = make_reference_backend();
-    refine_point_cloud(prepared.cloud, prepared.params, *reference, RefineSteps::smoothing_only());
+    refine_point_cloud(prepared.cloud, prepared.params, *reference, RefineSteps::smoothing_only(),
+                       {}, &prepared.directions);
     return prepared;
 }
 
@@ -141,6 +143,50 @@ TEST(OpenClUpsampling, RealBuildingsGiveTheReferencesOutcome) {
     }
 }
 
+// Boundary up-sampling (algorithm.md 3.2) on the cloud the reference's interior pass gave: the
+// engine's line passes insert as many points within 5%, keep gamma / 2 from every point, stay
+// within reach of the originals, and cover what the reference's cover.
+void expect_same_line_outcome(const std::string& name, Prepared prepared) {
+    SCOPED_TRACE(name);
+    const auto reference_backend = make_reference_backend();
+    const UpsamplingParams& up = prepared.params.upsampling;
+    upsample_interior(prepared.cloud, up, *reference_backend);
+    const std::size_t before = prepared.cloud.size();
+    PointCloud reference = prepared.cloud, engine = prepared.cloud;
+    std::vector<Eigen::Vector3d> reference_directions = prepared.directions,
+                                 engine_directions = prepared.directions;
+    upsample_boundary(reference, reference_directions, up, *reference_backend);
+    const UpsamplingReport report =
+        upsample_boundary(engine, engine_directions, up, testing::shared_opencl_backend());
+    ASSERT_EQ(engine_directions.size(), engine.size());
+    ASSERT_FALSE(report.rounds.empty());
+    for (std::size_t i = before; i < engine.size(); ++i) {
+        ASSERT_EQ(engine.labels[i], PointLabel::kInsertedBoundary);
+        ASSERT_NEAR(engine_directions[i].norm(), 1.0, 1e-9);
+    }
+    const UpsamplingOutcome wanted = measure_upsampling_outcome(reference, before);
+    const UpsamplingOutcome got = measure_upsampling_outcome(engine, before);
+    EXPECT_GT(wanted.inserted, 0u);
+    EXPECT_EQ(compare_upsampling_outcomes(wanted, got, 0.5 * up.gamma, up.gamma_max), "")
+        << "reference inserted " << wanted.inserted << ", engine " << got.inserted;
+    const auto reference_new = testing::positions_between(reference, before, reference.size());
+    const auto engine_new = testing::positions_between(engine, before, engine.size());
+    EXPECT_LE(uncovered_share(reference_new, engine.positions, up.gamma), 0.02);
+    EXPECT_LE(uncovered_share(engine_new, reference.positions, up.gamma), 0.02);
+}
+
+TEST(OpenClUpsampling, BoundaryPassGivesTheReferencesOutcome) {
+    for (testing::NamedCloud& input : testing::synthetic_inputs()) {
+        expect_same_line_outcome(input.name, prepare(std::move(input.cloud)));
+    }
+    for (testing::NamedCloud& input : testing::noisy_synthetic_inputs()) {
+        expect_same_line_outcome(input.name, prepare(std::move(input.cloud)));
+    }
+    for (const testing::NamedCloud& input : testing::real_building_inputs()) {
+        expect_same_line_outcome(input.name, prepare(input.cloud));
+    }
+}
+
 // A flat square lattice at spacing 2 gamma with a hole: the engine fills it as the reference
 // does, to within the count rule, and leaves no sample of the plane farther than gamma from a
 // point (analytic truth: the plane z = 0).
@@ -197,6 +243,19 @@ TEST(OpenClUpsampling, HostileInputsEnd) {
         const UpsamplingOutcome outcome = measure_upsampling_outcome(engine, cloud.size());
         if (outcome.inserted > 0) {
             EXPECT_GE(outcome.closest_pair, up.min_separation * up.gamma * (1.0 - 1e-4));
+        }
+        // The same points as one roof block's boundary, along x: the line passes end too.
+        PointCloud line_cloud = cloud;
+        line_cloud.labels.assign(cloud.size(), PointLabel::kBoundary);
+        line_cloud.roof_blocks.assign(cloud.size(), 0);
+        std::vector<Eigen::Vector3d> directions(cloud.size(), Eigen::Vector3d::UnitX());
+        const UpsamplingReport line_report =
+            upsample_boundary(line_cloud, directions, up, testing::shared_opencl_backend());
+        EXPECT_LE(line_report.inserted, 2 * line_report.visited);
+        EXPECT_EQ(directions.size(), line_cloud.size());
+        const UpsamplingOutcome line_outcome = measure_upsampling_outcome(line_cloud, cloud.size());
+        if (line_outcome.inserted > 0) {
+            EXPECT_GE(line_outcome.closest_pair, 0.5 * up.gamma * (1.0 - 1e-4));
         }
     }
 }

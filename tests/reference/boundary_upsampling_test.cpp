@@ -19,6 +19,9 @@ namespace {
 constexpr double kGamma = 0.5;           // gamma = s, metres
 constexpr double kStep = 0.75 * kGamma;  // node spacing of the test grids
 constexpr int kColumns = 48;
+// Steps are compared with this slack: the engine (the opencl instances) computes in float, so a
+// point inserted gamma from another lies there to about 1e-7 m.
+constexpr double kStepSlack = 1e-6;
 
 // Boundary row y = 0 of a 48-column grid with runs of three missing nodes: each run leaves a
 // gap of 4 steps = 3 gamma between the points beside it (4 runs).
@@ -76,7 +79,7 @@ TEST_P(BoundaryUpsampling, GapsOfThreeGammaCloseToGammaOnTheLine) {
     EXPECT_EQ(cloud.size(), before + report.inserted);
     const std::vector<double> xs = boundary_xs(cloud, 0.0, 0.1 * kGamma);
     EXPECT_EQ(xs.size(), boundary_xs(cloud, 0.0, 1.0).size());
-    EXPECT_LE(widest_step(xs), kGamma + 1e-9);
+    EXPECT_LE(widest_step(xs), kGamma + kStepSlack);
     for (std::size_t i = before; i < cloud.size(); ++i) {
         SCOPED_TRACE(testing::describe_point(cloud.positions[i]));
         EXPECT_EQ(cloud.labels[i], PointLabel::kInsertedBoundary);
@@ -129,7 +132,7 @@ TEST_P(BoundaryUpsampling, UsesSameBlockBoundaryPointsOnly) {
         }
     }
     std::sort(xs.begin(), xs.end());
-    EXPECT_LE(widest_step(xs), kGamma + 1e-9);
+    EXPECT_LE(widest_step(xs), kGamma + kStepSlack);
 }
 
 TEST_P(BoundaryUpsampling, NeedsRoofBlocksAndMatchingDirections) {

@@ -1,0 +1,54 @@
+// algorithm.md 3.2 on the device (kernels/boundary_upsampling.cl) in colour passes
+// (host/opencl/colour_passes.hpp): the boundary points and the ones the pass inserts are visited;
+// an inserted point takes the visited point's direction and roof block.
+#include <cmath>
+
+#include "core/parallel.hpp"
+#include "opencl/colour_passes.hpp"
+#include "opencl/opencl_backend.hpp"
+
+namespace lidar_refine::opencl {
+namespace {
+
+constexpr double kLineCellsPerReach = 4.0;
+
+}  // namespace
+
+PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
+                                            std::vector<Eigen::Vector3d>& directions,
+                                            const GapFillRule& rule) {
+    require_original_points(cloud);
+    directions.resize(cloud.size(), Eigen::Vector3d::Zero());
+    ColourPassStage stage;
+    stage.kernel = "boundary_upsampling";
+    // A visit reads end points within radius_max, base points at most radius_max / 2 away, the
+    // line projector's points within radius_max of those, and the separation test (radius / 2)
+    // around the moved point, at most 1.5 radius_max away; 1% over, for rounding. Cells 4 times
+    // that: a boundary line is filled in one sweep along it within a cell, and every cell edge
+    // it crosses is a seam where two fills meet (on the two-blocks scene the engine inserted
+    // 147, 153 and 157 points at 1, 2 and 4 times, the reference 158); the pass is light, so
+    // the fewer, larger cells cost little.
+    stage.width = kLineCellsPerReach * 1.01 * (1.5 * rule.radius_max + 0.5 * rule.radius);
+    stage.lines = true;
+    stage.label = rule.label;
+    stage.progress = rule.progress;
+    stage.visit.assign(cloud.size(), 0);
+    parallel_for_each_point(cloud.size(), [&](std::size_t i) {
+        const PointLabel label = cloud.labels[i];
+        const bool eligible = label == PointLabel::kBoundary || label == rule.label;
+        stage.visit[i] =
+            eligible && is_unit_vector(directions[i]) && is_unit_vector(cloud.normals[i]) ? 1 : 0;
+    });
+    const double sigma_f = rule.radius_max / 2.0;
+    stage.arguments = [&](KernelArgs& args) {
+        args.value(static_cast<float>(rule.radius))
+            .value(static_cast<float>(rule.radius_max))
+            .value(static_cast<float>(std::cos(rule.theta_c / 2.0)))
+            .value(static_cast<float>(1.0 / (sigma_f * sigma_f)))
+            .value(static_cast<float>(1.0 / (1.0 - std::cos(rule.sigma_g))))
+            .value(static_cast<std::int32_t>(rule.cap));
+    };
+    return run_colour_passes(session_, cloud, &directions, stage);
+}
+
+}  // namespace lidar_refine::opencl
