@@ -46,6 +46,7 @@ set(opencl_sources
     opencl/boundary_upsampling_opencl.cpp
     opencl/colour_grid.cpp
     opencl/colour_passes.cpp
+    opencl/feature_enhancing_opencl.cpp
     opencl/interior_follow_opencl.cpp
     opencl/interior_upsampling_opencl.cpp
     opencl/normal_estimation_opencl.cpp
@@ -65,7 +66,8 @@ set(opencl_sources
 set(kernel_files
     best_plane.cl boundary_detection.cl boundary_direction_estimation.cl
     boundary_direction_smoothing.cl boundary_position_smoothing.cl interior_follow.cl
-    interior_upsampling.cl boundary_upsampling.cl colour_pass.clh
+    interior_upsampling.cl boundary_upsampling.cl feature_detection.cl surface_enhancing.cl
+    line_enhancing.cl colour_pass.clh surface_fill.clh line_fill.clh feature_detector.clh
     normal_estimation.cl normal_smoothing.cl position_smoothing.cl common.clh eigen3.clh
     shared_types.h)
 list(TRANSFORM kernel_files PREPEND "${PROJECT_SOURCE_DIR}/kernels/")

@@ -5,6 +5,7 @@
 
 #include "cli/stage_validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -104,10 +105,6 @@ class StageChain {
     void upsampling(const std::string& name, bool enhance);
     void compare_outcomes(const std::string& name, const PointCloud& ref, const PointCloud& other,
                           double ref_s, double other_s);
-    void compare_by_index(const std::string& name, const PointCloud& ref, const PointCloud& other,
-                          const std::vector<Eigen::Vector3d>& ref_dirs,
-                          const std::vector<Eigen::Vector3d>& other_dirs, double ref_s,
-                          double other_s);
 };
 
 void StageChain::run(const RefineSteps& steps) {
@@ -305,10 +302,9 @@ void StageChain::interior_follow(const PointCloud& moved) {
     rows_.push_back(tally.finish(ref_s, other_s));
 }
 
-// An up-sampling pass grows the cloud. The points it had stay as they were on both sides. Interior
-// and boundary up-sampling on the engine visit the points in colour passes, another order than
-// the reference's, and are compared by outcome (pipeline/upsampling_outcome.hpp); feature
-// enhancing, which both backends run with the host's code, must give the same points by index.
+// An up-sampling pass grows the cloud. The points it had stay as they were on both sides. The
+// engine visits the points in colour passes, another order than the reference's, so the passes
+// are compared by outcome (pipeline/upsampling_outcome.hpp).
 void StageChain::upsampling(const std::string& name, bool enhance) {
     PointCloud ref = base_, other = base_;
     std::vector<Eigen::Vector3d> ref_dirs = directions_, other_dirs = directions_;
@@ -324,11 +320,7 @@ void StageChain::upsampling(const std::string& name, bool enhance) {
     const double ref_s = timed([&] { run(ref, ref_dirs, reference_); });
     const double other_s = timed([&] { run(other, other_dirs, candidate_); });
     if (perturb_) perturb_(name, other, other_dirs);
-    if (name != "feature_enhancing") {
-        compare_outcomes(name, ref, other, ref_s, other_s);
-    } else {
-        compare_by_index(name, ref, other, ref_dirs, other_dirs, ref_s, other_s);
-    }
+    compare_outcomes(name, ref, other, ref_s, other_s);
     base_ = std::move(ref);
     directions_ = std::move(ref_dirs);
 }
@@ -345,9 +337,12 @@ void StageChain::compare_outcomes(const std::string& name, const PointCloud& ref
     const UpsamplingOutcome other_outcome = measure_upsampling_outcome(other, before);
     const double gamma = p_.upsampling.gamma;
     // The line pass keeps half of gamma from every point (algorithm.md 3.2), the surface pass
-    // its minimum separation.
-    const double separation =
-        name == "boundary_upsampling" ? 0.5 * gamma : p_.upsampling.min_separation * gamma;
+    // its minimum separation; enhancing both at gamma_e, so the smaller of the two there.
+    const double gamma_e = p_.enhance.gamma_enhance;
+    double separation = p_.upsampling.min_separation * gamma;
+    if (name == "boundary_upsampling") separation = 0.5 * gamma;
+    if (name == "feature_enhancing")
+        separation = std::min(0.5, p_.enhance.min_separation) * gamma_e;
     const std::string why = compare_upsampling_outcomes(ref_outcome, other_outcome, separation,
                                                         p_.upsampling.gamma_max);
     if (!why.empty()) tally.fail(why);
@@ -359,32 +354,6 @@ void StageChain::compare_outcomes(const std::string& name, const PointCloud& ref
                   other_outcome.inserted, ref_outcome.inserted, other_outcome.closest_pair);
     row.note = why.empty() ? note : why;
     rows_.push_back(row);
-}
-
-void StageChain::compare_by_index(const std::string& name, const PointCloud& ref,
-                                  const PointCloud& other,
-                                  const std::vector<Eigen::Vector3d>& ref_dirs,
-                                  const std::vector<Eigen::Vector3d>& other_dirs, double ref_s,
-                                  double other_s) {
-    StageTally tally(name, ref.positions, ref.origin);
-    if (ref.size() != other.size()) {
-        tally.fail("reference inserted " + std::to_string(ref.size() - base_.size()) +
-                   " points, candidate " + std::to_string(other.size() - base_.size()));
-    }
-    const std::size_t common = std::min(ref.size(), other.size());
-    for (std::size_t i = 0; i < common; ++i) {
-        tally.add(Quantity::kPosition, i, (ref.positions[i] - other.positions[i]).norm() * 1e3,
-                  position_tolerance_mm(), ref.world(i), other.world(i));
-        tally.add(Quantity::kNormal, i, normal_difference_deg(ref.normals[i], other.normals[i]),
-                  kAngleToleranceDeg, ref.normals[i], other.normals[i]);
-        tally.add_decision(Quantity::kLabel, i, static_cast<double>(ref.labels[i]),
-                           static_cast<double>(other.labels[i]));
-        if (i < ref_dirs.size() && i < other_dirs.size()) {
-            tally.add(Quantity::kDirection, i, direction_difference_deg(ref_dirs[i], other_dirs[i]),
-                      kAngleToleranceDeg, ref_dirs[i], other_dirs[i]);
-        }
-    }
-    rows_.push_back(tally.finish(ref_s, other_s));
 }
 
 }  // namespace

@@ -8,10 +8,6 @@
 namespace lidar_refine::cli {
 namespace {
 
-// Feature enhancing on the OpenCL backend calls the host's code (opencl_backend.cpp), so its row
-// compares one implementation with itself; the output says so.
-bool is_upsampling(const std::string& stage) { return stage == "feature_enhancing"; }
-
 std::string cell(const QuantityStats& stats, bool p999) {
     if (!stats.measured) return "-";
     char text[32];
@@ -71,7 +67,8 @@ void write_stage(JsonWriter& json, const ValidationInput& input, const StageComp
     json.begin_object()
         .field("name", stage.name)
         .field("compared", true)
-        .field("host_code", is_upsampling(stage.name))
+        // Every compared stage has its own code on the engine; the key stays for scripts.
+        .field("host_code", false)
         .field("passed", stage.passed)
         .field("points", stage.points)
         .field("excluded", stage.excluded);
@@ -128,28 +125,19 @@ void print_validation_table(std::FILE* out, const ValidationInput& input,
     for (const StageComparison& stage : result.stages) {
         const double ratio =
             stage.candidate_seconds > 0.0 ? stage.reference_seconds / stage.candidate_seconds : 0.0;
-        std::fprintf(out, "%-29s %8zu %6zu %9s %9s %8s %8s %8s %8s %6zu %8.3f %8.3f %8.2f  %s%s\n",
+        std::fprintf(out, "%-29s %8zu %6zu %9s %9s %8s %8s %8s %8s %6zu %8.3f %8.3f %8.2f  %s\n",
                      stage.name.c_str(), stage.points, stage.excluded,
                      cell(stage.positions, false).c_str(), cell(stage.positions, true).c_str(),
                      cell(stage.normals, false).c_str(), cell(stage.normals, true).c_str(),
                      cell(stage.directions, false).c_str(), cell(stage.directions, true).c_str(),
                      stage.label_disagreements, stage.reference_seconds, stage.candidate_seconds,
-                     ratio, stage.passed ? "ok" : "FAIL",
-                     is_upsampling(stage.name) ? " (host)" : "");
+                     ratio, stage.passed ? "ok" : "FAIL");
     }
     std::fprintf(out, "\nhost stages, the same code on both sides (not compared):");
     for (const HostStage& stage : result.host_stages) {
         std::fprintf(out, " %s %.3f s;", stage.name.c_str(), stage.seconds);
     }
     std::fprintf(out, "\n");
-    for (const StageComparison& stage : result.stages) {
-        if (is_upsampling(stage.name)) {
-            std::fprintf(out,
-                         "(host): the OpenCL backend runs feature enhancing with the host's "
-                         "code; that row compares it with itself\n");
-            break;
-        }
-    }
     for (const StageComparison& stage : result.stages) {
         if (!stage.note.empty())
             std::fprintf(out, "%s: %s\n", stage.name.c_str(), stage.note.c_str());

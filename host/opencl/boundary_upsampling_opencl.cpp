@@ -32,6 +32,7 @@ PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
     stage.lines = true;
     stage.label = rule.label;
     stage.progress = rule.progress;
+    stage.cap = 2;
     stage.visit.assign(cloud.size(), 0);
     parallel_for_each_point(cloud.size(), [&](std::size_t i) {
         const PointLabel label = cloud.labels[i];

@@ -44,6 +44,10 @@ ColourGrid::ColourGrid(const std::vector<Eigen::Vector3d>& points, double width,
     const double margin = std::ceil((room.ring + 1) / 3.0) + 1.0;
     const double origin_x = (std::floor(min_x / period) - margin) * period;
     const double origin_y = (std::floor(min_y / period) - margin) * period;
+    // The origin's cell in a grid anchored at x = y = 0: cells keep these coordinates whatever
+    // the room.
+    const auto origin_column = 3 * static_cast<std::int64_t>(std::floor(min_x / period) - margin);
+    const auto origin_row = 3 * static_cast<std::int64_t>(std::floor(min_y / period) - margin);
     const auto columns =
         static_cast<std::int64_t>(std::floor((max_x - origin_x) / width)) + room.ring + 2;
     const auto rows =
@@ -95,7 +99,12 @@ ColourGrid::ColourGrid(const std::vector<Eigen::Vector3d>& points, double width,
     std::size_t next = 0;
     for (std::size_t c = 0; c < cells; ++c) {
         const double extra = std::ceil(room.per_point * count_[c]);
-        capacity_[c] = count_[c] + std::max(room.per_cell, static_cast<int>(extra));
+        int room_c = std::max(room.per_cell, static_cast<int>(extra));
+        const CellPlace place{keys[c] % columns + origin_column, keys[c] / columns + origin_row};
+        const auto grown = room.grown.find(place);
+        if (grown != room.grown.end()) room_c += grown->second;
+        places_.push_back(place);
+        capacity_[c] = count_[c] + room_c;
         start_[c] = static_cast<cl_int>(next);
         next += static_cast<std::size_t>(capacity_[c]);
         if (next >= static_cast<std::size_t>(std::numeric_limits<cl_int>::max() / 8)) {

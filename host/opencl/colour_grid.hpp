@@ -11,9 +11,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace lidar_refine::opencl {
+
+/// A cell's column and row in the grid of its width anchored at x = y = 0.
+using CellPlace = std::pair<std::int64_t, std::int64_t>;
 
 /// How much room the grid leaves; grown when a run overflows. Room changes no result: slot ids
 /// keep their order (by cell key, then position in the cell) and colours their cells whatever
@@ -22,6 +27,8 @@ struct ColourGridRoom {
     int ring = 1;            ///< empty cells kept around the occupied ones, in cells
     double per_point = 1.0;  ///< room for insertions per point a cell holds
     int per_cell = 32;       ///< room for insertions every cell has at least
+    /// Cells that ran out of room before, and how many slots more they get.
+    std::map<CellPlace, int> grown;
 };
 
 class ColourGrid {
@@ -33,6 +40,8 @@ class ColourGrid {
                const ColourGridRoom& room);
 
     std::size_t cell_count() const { return start_.size(); }
+    /// Each cell's place: the same cell has the same place whatever the room.
+    const std::vector<CellPlace>& places() const { return places_; }
     /// Slots in all: the point fields' stride.
     std::size_t slot_count() const { return slot_count_; }
     /// Cloud index of each point's slot (points.size() entries).
@@ -51,6 +60,7 @@ class ColourGrid {
     std::size_t colour_offset(int colour) const { return colour_offsets_[colour]; }
 
   private:
+    std::vector<CellPlace> places_;
     std::vector<cl_int> start_, capacity_, count_, block_;
     std::vector<cl_float> corner_;
     std::vector<cl_int> colour_cells_;

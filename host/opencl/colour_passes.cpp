@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@ constexpr cl_int kOverflowPrivate = 1;
 constexpr cl_int kOverflowCapacity = 2;
 constexpr cl_int kOverflowOutside = 4;
 constexpr cl_uchar kSlotVisit = 1;
+constexpr cl_uchar kSlotFeature = 4 | 8;  // LR_SLOT_LINE_FEATURE | LR_SLOT_SURFACE_FEATURE
 
 // The private arrays a visit starts with; doubled on overflow up to the largest.
 constexpr int kStartNeighbours = 128;
@@ -42,9 +45,10 @@ struct Limits {
     ColourGridRoom room;
 };
 
-std::string build_options(const Limits& limits) {
+std::string build_options(const Limits& limits, const ColourPassStage& stage) {
     return "-DLR_MAX_NEIGHBOURS=" + std::to_string(limits.neighbours) +
-           " -DLR_MAX_TRIED=" + std::to_string(limits.tried);
+           " -DLR_MAX_TRIED=" + std::to_string(limits.tried) +
+           " -DLR_MAX_INSERTED=" + std::to_string(std::max(stage.cap, 1));
 }
 
 // Writes one float component per slot at a time (`value(i, c)` of the point in slot_of[i]):
@@ -85,10 +89,11 @@ struct SlotBuffers {
           normals(context),
           directions(context),
           roof_blocks(context),
+          roots(context),
           on_line(context),
           flags(context) {}
     Buffer<cl_float> positions, normals, directions;
-    Buffer<cl_int> roof_blocks;
+    Buffer<cl_int> roof_blocks, roots;
     Buffer<cl_uchar> on_line, flags;
 };
 
@@ -121,11 +126,18 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
     std::vector<Eigen::Vector3d> points, point_normals, point_directions;
     download_components(queue, buffers.positions, stride, 6, slots, points);
     download_components(queue, buffers.normals, stride, 3, slots, point_normals);
+    // Line fields: what the line passes inserted (on_line set) has the kernel's direction and
+    // roof block; what surface passes insert has no direction and the nearest original's block.
     std::vector<cl_int> point_blocks;
+    std::vector<cl_uchar> point_on_line;
     if (stage.lines) {
         download_components(queue, buffers.directions, stride, 3, slots, point_directions);
         const std::vector<cl_int> blocks = buffers.roof_blocks.download(queue);
-        for (const std::size_t s : slots) point_blocks.push_back(blocks[s]);
+        const std::vector<cl_uchar> on_line = buffers.on_line.download(queue);
+        for (const std::size_t s : slots) {
+            point_blocks.push_back(blocks[s]);
+            point_on_line.push_back(on_line[s]);
+        }
     }
     std::vector<std::size_t> nearest(slots.size());
     const PointIndex originals(
@@ -136,7 +148,13 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
         std::vector<Neighbour> found;
         for (std::size_t k = begin; k < end; ++k) {
             point_normals[k].normalize();
-            if (stage.lines) point_directions[k].normalize();
+            if (stage.lines) {
+                if (point_on_line[k] != 0) {
+                    point_directions[k].normalize();
+                } else {
+                    point_directions[k].setZero();
+                }
+            }
             originals.knn_search(points[k], 1, found);
             nearest[k] = found.front().index;
         }
@@ -144,7 +162,9 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
     for (std::size_t k = 0; k < slots.size(); ++k) {
         append_inserted_point(cloud, points[k], point_normals[k], stage.label, nearest[k]);
         if (stage.lines) {
-            if (!cloud.roof_blocks.empty()) cloud.roof_blocks.back() = point_blocks[k];
+            if (point_on_line[k] != 0 && !cloud.roof_blocks.empty()) {
+                cloud.roof_blocks.back() = point_blocks[k];
+            }
             directions->push_back(point_directions[k]);
         }
     }
@@ -210,12 +230,21 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
             upload_slots(queue, slots.roof_blocks, stride, slot_of,
                          [&](std::size_t i) { return static_cast<cl_int>(cloud.roof_blocks[i]); });
             upload_slots(queue, slots.on_line, stride, slot_of, [&](std::size_t i) {
-                return static_cast<cl_uchar>(is_boundary(cloud.labels[i]) ? 1 : 0);
+                // kernels/colour_pass.clh: a member of the boundary neighbourhoods with a
+                // boundary label.
+                return static_cast<cl_uchar>(is_boundary(cloud.labels[i]) ? 3 : 0);
             });
         } else {
             slots.directions.upload(queue, std::vector<cl_float>(1, 0.0f));
             slots.roof_blocks.upload(queue, std::vector<cl_int>(1, 0));
             slots.on_line.upload(queue, std::vector<cl_uchar>(1, 0));
+        }
+        if (stage.roots) {
+            std::vector<cl_int> roots(stride);
+            for (std::size_t k = 0; k < stride; ++k) roots[k] = static_cast<cl_int>(k);
+            slots.roots.upload(queue, roots);
+        } else {
+            slots.roots.upload(queue, std::vector<cl_int>(1, 0));
         }
         Buffer<cl_int> start_dev(context), capacity_dev(context), count_dev(context),
             block_dev(context), colours_dev(context), counters_dev(context), status_dev(context);
@@ -227,12 +256,15 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
         corner_dev.upload(queue, grid.corner());
         colours_dev.upload(queue, grid.colour_cells());
         counters_dev.upload(queue, std::vector<cl_int>(4 * cells, 0));
+        Buffer<cl_int> full_dev(context);
+        full_dev.upload(queue, std::vector<cl_int>(cells, 0));
         status_dev.upload(queue, std::vector<cl_int>(2, 0));
 
-        cl_kernel kernel = session.kernel(stage.kernel, build_options(limits));
-        auto launch = [&](int colour) {
-            const std::size_t offset = grid.colour_offset(colour);
-            const std::size_t count = grid.colour_offset(colour + 1) - offset;
+        const std::string options = build_options(limits, stage);
+        // A launch of `kernel` over `count` cells from colour_cells[offset] (a colour's cells, or
+        // every cell for the detection kernel) with `arguments` after the common ones.
+        auto launch_cells = [&](cl_kernel kernel, std::size_t offset, std::size_t count,
+                                const std::function<void(KernelArgs&)>& arguments) {
             KernelArgs args(kernel);
             args.buffer(slots.positions)
                 .buffer(slots.normals)
@@ -251,10 +283,51 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                 .value(static_cast<std::int32_t>(count))
                 .value(static_cast<float>(width))
                 .buffer(counters_dev)
-                .buffer(status_dev);
-            stage.arguments(args);
+                .buffer(status_dev)
+                .buffer(slots.roots)
+                .buffer(full_dev);
+            arguments(args);
             session.enqueue(kernel, count);
         };
+        cl_kernel kernel = session.kernel(stage.kernel, options);
+        auto launch = [&](int colour) {
+            const std::size_t offset = grid.colour_offset(colour);
+            launch_cells(kernel, offset, grid.colour_offset(colour + 1) - offset, stage.arguments);
+        };
+        double detection_seconds = 0.0;
+        if (!stage.detect_kernel.empty()) {
+            const auto detect_start = Clock::now();
+            launch_cells(session.kernel(stage.detect_kernel, options), 0, cells,
+                         stage.detect_arguments);
+            session.finish();
+            detection_seconds = seconds_since(detect_start);
+            // Feature enhancing inserts around the points detection found, about 6 each on
+            // the city tile, most in the feature point's cell: room for 8 a feature there and
+            // 2 in each neighbour, set once, before the first sweep (a rerun repeats the
+            // detection, which finds the same points).
+            if (run == 0 && stage.room_per_feature > 0) {
+                const std::vector<cl_uchar> flags = slots.flags.download(queue);
+                bool grown = false;
+                for (std::size_t c = 0; c < cells; ++c) {
+                    int features = 0;
+                    const auto first = static_cast<std::size_t>(grid.start()[c]);
+                    for (std::size_t k = 0; k < static_cast<std::size_t>(grid.count()[c]); ++k) {
+                        features += (flags[first + k] & kSlotFeature) != 0 ? 1 : 0;
+                    }
+                    if (features == 0) continue;
+                    grown = true;
+                    const CellPlace place = grid.places()[c];
+                    for (int dy = -1; dy <= 1; ++dy) {
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const bool own = dx == 0 && dy == 0;
+                            limits.room.grown[{place.first + dx, place.second + dy}] +=
+                                (own ? 4 : 1) * stage.room_per_feature * features;
+                        }
+                    }
+                }
+                if (grown) continue;
+            }
+        }
         cl_int overflow = 0, inserted_before = 0;
         std::vector<UpsamplingRound> rounds;
         for (std::size_t sweep = 0;; ++sweep) {
@@ -287,12 +360,33 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                 limits.neighbours *= 2;
                 limits.tried *= 2;
             }
+            // A full cell gets 4 times the insertions it refused and 32 slots more, its
+            // neighbours as many as it refused: insertions crowd near features, and what a void run
+            // refused is a lower bound of what a complete one inserts.
             if (overflow & kOverflowCapacity) {
-                limits.room.per_point *= 2.0;
-                limits.room.per_cell *= 2;
+                const std::vector<cl_int> refused = full_dev.download(queue);
+                for (std::size_t c = 0; c < cells; ++c) {
+                    if (refused[c] == 0) continue;
+                    const CellPlace place = grid.places()[c];
+                    for (int dy = -1; dy <= 1; ++dy) {
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const bool own = dx == 0 && dy == 0;
+                            limits.room.grown[{place.first + dx, place.second + dy}] +=
+                                own ? 4 * refused[c] + 32 : refused[c];
+                        }
+                    }
+                }
             }
             if (overflow & kOverflowOutside) ++limits.room.ring;
             continue;
+        }
+        if (stage.flags_out != nullptr) {
+            const std::vector<cl_uchar> flags = slots.flags.download(queue);
+            stage.flags_out->resize(n);
+            for (std::size_t i = 0; i < n; ++i) (*stage.flags_out)[i] = flags[slot_of[i]];
+        }
+        if (stage.detection_seconds_out != nullptr) {
+            *stage.detection_seconds_out = detection_seconds;
         }
         PassCounts counts =
             append_inserted(queue, cloud, directions, grid, count_dev.download(queue), slots,

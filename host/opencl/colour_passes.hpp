@@ -32,6 +32,22 @@ struct ColourPassStage {
     /// Sets the kernel's own arguments, after the common ones of LR_COLOUR_PASS_ARGUMENTS.
     std::function<void(KernelArgs&)> arguments;
     PassProgress progress;
+    /// The most points one visit inserts (the kernels' LR_MAX_INSERTED).
+    int cap = 1;
+    /// Slots carry the root of their chain (feature enhancing), each its own slot at first.
+    bool roots = false;
+    /// A kernel (kernels/<detect_kernel>.cl) launched once over every cell before the sweeps,
+    /// with `detect_arguments` after the common ones: feature detection sets the flags the
+    /// sweeps start from. Empty: none.
+    std::string detect_kernel;
+    std::function<void(KernelArgs&)> detect_arguments;
+    /// Room per feature the detection found (in 4 parts in its cell, 1 in each neighbour),
+    /// given before the first sweep; 0: none.
+    int room_per_feature = 0;
+    /// Where the flags of the cloud's points at the start (kernels/colour_pass.clh's
+    /// LR_SLOT_* bits) go after the run, and the detection kernel's seconds; null: nowhere.
+    std::vector<cl_uchar>* flags_out = nullptr;
+    double* detection_seconds_out = nullptr;
 };
 
 /// Runs `stage` on `cloud` (normals set; labels and, for line passes, roof blocks and

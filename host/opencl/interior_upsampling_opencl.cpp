@@ -18,6 +18,7 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
     stage.width = 1.01 * (rule.radius + rule.radius_max + rule.min_separation);
     stage.label = rule.label;
     stage.progress = rule.progress;
+    stage.cap = rule.cap;
     stage.visit.assign(cloud.size(), 0);
     parallel_for_each_point(cloud.size(), [&](std::size_t i) {
         const PointLabel label = cloud.labels[i];

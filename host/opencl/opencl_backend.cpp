@@ -17,15 +17,6 @@ OpenClBackend::OpenClBackend(const OpenClOptions& options)
 
 std::string OpenClBackend::name() const { return "opencl (" + session_.device().info().name + ")"; }
 
-FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
-                                              std::vector<Eigen::Vector3d>& directions,
-                                              double detect_radius, double sigma_g,
-                                              const GapFillRule& interior,
-                                              const GapFillRule& boundary) {
-    return host_upsampling_.enhance_features(cloud, directions, detect_radius, sigma_g, interior,
-                                             boundary);
-}
-
 void OpenClBackend::hold_inputs(const std::vector<const void*>& inputs) {
     held_ = inputs;
     holders_ = Holders{};

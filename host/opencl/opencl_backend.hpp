@@ -19,7 +19,6 @@
 #include "opencl/runtime/transfer.hpp"
 #include "opencl/runtime/workspace.hpp"
 #include "pipeline/compute_backend.hpp"
-#include "reference/reference_backend.hpp"
 
 namespace lidar_refine::opencl {
 
@@ -79,9 +78,8 @@ class OpenClBackend final : public ComputeBackend {
                          std::vector<Eigen::Vector3d>& positions_out,
                          std::vector<std::uint8_t>& followed_out) override;
 
-    // Interior and boundary up-sampling in colour passes (interior_upsampling_opencl.cpp,
-    // boundary_upsampling_opencl.cpp); feature enhancing runs the serial algorithm on the host
-    // for now (opencl_backend.cpp).
+    // Up-sampling and feature enhancing in colour passes (interior_upsampling_opencl.cpp,
+    // boundary_upsampling_opencl.cpp, feature_enhancing_opencl.cpp).
     PassCounts upsample_interior(PointCloud& cloud, const GapFillRule& rule) override;
     PassCounts upsample_boundary(PointCloud& cloud, std::vector<Eigen::Vector3d>& directions,
                                  const GapFillRule& rule) override;
@@ -141,9 +139,6 @@ class OpenClBackend final : public ComputeBackend {
     Holders holders_;
     std::size_t prepared_count_ = 0;
     int prepared_stride_ = 0;
-    // Feature enhancing has no kernels yet: it runs the serial algorithm on the host, on the
-    // points the engine's up-sampling gave.
-    reference::ReferenceBackend host_upsampling_;
 };
 
 }  // namespace lidar_refine::opencl

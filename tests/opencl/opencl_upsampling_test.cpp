@@ -1,4 +1,5 @@
-// The engine's up-sampling (kernels/interior_upsampling.cl and boundary_upsampling.cl, colour
+// The engine's up-sampling and feature enhancing (kernels/interior_upsampling.cl,
+// boundary_upsampling.cl, feature_detection.cl, surface_enhancing.cl, line_enhancing.cl: colour
 // passes) against the serial reference. The two visit the points in different orders, so they
 // insert different points; what must agree is the outcome (algorithm.md section 4, validation): the
 // count within 5%, the same coverage at gamma, the same spacing uniformity, no two points closer
@@ -184,6 +185,57 @@ TEST(OpenClUpsampling, BoundaryPassGivesTheReferencesOutcome) {
     }
     for (const testing::NamedCloud& input : testing::real_building_inputs()) {
         expect_same_line_outcome(input.name, prepare(input.cloud));
+    }
+}
+
+// Feature enhancing (algorithm.md 3.3) on the cloud the reference's up-sampling gave: the
+// engine finds as many features within 5% and inserts as many points within 5%, keeps gamma_e / 2
+// from every point, stays within reach of the originals, and covers what the reference covers.
+void expect_same_enhancing_outcome(const std::string& name, Prepared prepared) {
+    SCOPED_TRACE(name);
+    const auto reference_backend = make_reference_backend();
+    const UpsamplingParams& up = prepared.params.upsampling;
+    const FeatureEnhanceParams& enhance = prepared.params.enhance;
+    upsample_interior(prepared.cloud, up, *reference_backend);
+    upsample_boundary(prepared.cloud, prepared.directions, up, *reference_backend);
+    const std::size_t before = prepared.cloud.size();
+    PointCloud reference = prepared.cloud, engine = prepared.cloud;
+    std::vector<Eigen::Vector3d> reference_directions = prepared.directions,
+                                 engine_directions = prepared.directions;
+    const EnhanceReport wanted_report =
+        enhance_features(reference, reference_directions, up, enhance, *reference_backend);
+    const EnhanceReport got_report =
+        enhance_features(engine, engine_directions, up, enhance, testing::shared_opencl_backend());
+    ASSERT_EQ(engine_directions.size(), engine.size());
+    EXPECT_NEAR(static_cast<double>(got_report.interior_features),
+                static_cast<double>(wanted_report.interior_features),
+                0.05 * static_cast<double>(wanted_report.interior_features) + 1.0);
+    EXPECT_NEAR(static_cast<double>(got_report.boundary_features),
+                static_cast<double>(wanted_report.boundary_features),
+                0.05 * static_cast<double>(wanted_report.boundary_features) + 1.0);
+    for (std::size_t i = before; i < engine.size(); ++i) {
+        ASSERT_EQ(engine.labels[i], PointLabel::kInsertedFeature);
+        ASSERT_NEAR(engine.normals[i].norm(), 1.0, 1e-9);
+        const double direction = engine_directions[i].norm();
+        ASSERT_TRUE(direction == 0.0 || std::abs(direction - 1.0) < 1e-9) << direction;
+    }
+    const UpsamplingOutcome wanted = measure_upsampling_outcome(reference, before);
+    const UpsamplingOutcome got = measure_upsampling_outcome(engine, before);
+    const double separation = std::min(0.5, enhance.min_separation) * enhance.gamma_enhance;
+    EXPECT_EQ(compare_upsampling_outcomes(wanted, got, separation, up.gamma_max), "")
+        << "reference inserted " << wanted.inserted << ", engine " << got.inserted;
+    const auto reference_new = testing::positions_between(reference, before, reference.size());
+    const auto engine_new = testing::positions_between(engine, before, engine.size());
+    EXPECT_LE(uncovered_share(reference_new, engine.positions, enhance.gamma_enhance), 0.02);
+    EXPECT_LE(uncovered_share(engine_new, reference.positions, enhance.gamma_enhance), 0.02);
+}
+
+TEST(OpenClUpsampling, FeatureEnhancingGivesTheReferencesOutcome) {
+    for (testing::NamedCloud& input : testing::noisy_synthetic_inputs()) {
+        expect_same_enhancing_outcome(input.name, prepare(std::move(input.cloud)));
+    }
+    for (const testing::NamedCloud& input : testing::real_building_inputs()) {
+        expect_same_enhancing_outcome(input.name, prepare(input.cloud));
     }
 }
 
