@@ -4,7 +4,7 @@
 // point, with no atomics and no cross-item reductions, and the up-sampling kernel's work-items of
 // one launch touch disjoint cells, so scheduling cannot change a bit; these tests catch a kernel
 // that breaks that rule (or a compiler that contracts differently per work-group size). The runs
-// include up-sampling, so the colour passes are held to the same bytes.
+// include up-sampling and feature enhancing, so the colour passes are held to the same bytes.
 //
 // POCL_MAX_PTHREAD_COUNT is read when the platform initialises, so the thread-count runs are
 // child processes of this test binary: the child runs TwoRunsAreByteIdentical, which writes its
@@ -45,11 +45,12 @@ PointCloud input_cloud() {
 std::string refine_bytes(Backend& backend) {
     PointCloud cloud = input_cloud();
     std::vector<Eigen::Vector3d> directions;
-    const RefineReport refined = refine_point_cloud(
-        cloud, RefineParams{}, backend, RefineSteps{true, true, false}, {}, &directions);
+    const RefineReport refined =
+        refine_point_cloud(cloud, RefineParams{}, backend, RefineSteps{}, {}, &directions);
     EXPECT_GT(refined.smoothing.boundary_points, 0u);
     EXPECT_GT(refined.smoothing.boundary_moved, 0u);
     EXPECT_GT(refined.upsampled_points, refined.input_points);
+    EXPECT_GT(refined.output_points, refined.upsampled_points);
     PointCloud with_directions;
     with_directions.positions = directions;
     return testing::cloud_bytes(cloud) + testing::cloud_bytes(with_directions);
@@ -114,7 +115,7 @@ TEST(OpenClDeterminism, HeldInputsDoNotOutliveTheirStage) {
     const auto reused = testing::make_test_opencl_backend();
     PointCloud other = input_cloud();
     for (Eigen::Vector3d& p : other.positions) p.z() += 0.3 * std::sin(p.x());
-    refine_point_cloud(other, RefineParams{}, *reused, RefineSteps{true, true, false});
+    refine_point_cloud(other, RefineParams{}, *reused, RefineSteps{});
     EXPECT_EQ(refine_bytes(*reused), fresh);
     EXPECT_EQ(refine_bytes(*reused), fresh);
 }
