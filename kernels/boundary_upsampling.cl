@@ -15,17 +15,8 @@ __kernel void boundary_upsampling(LR_COLOUR_PASS_ARGUMENTS, float radius, float 
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
-    LineRule rule;
-    rule.radius = radius;
-    /* inclusive with slack, as the interior pass */
-    rule.reach = radius * sqrt(1.0f + 1e-5f);
-    rule.radius_max = radius_max;
-    rule.cos_half_angle = cos_half_angle;
-    rule.coincident = 1e-6f * radius;
-    rule.separation = 0.5f * radius;
-    rule.inv_sigma_f_sq = inv_sigma_f_sq;
-    rule.inv_g_scale = inv_g_scale;
-    rule.cap = cap;
+    const LineRule rule =
+        make_line_rule(radius, radius_max, cos_half_angle, inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {
         if (!take_visit(&g, s)) continue;

@@ -11,13 +11,7 @@ __kernel void feature_detection(LR_COLOUR_PASS_ARGUMENTS, float radius, float mo
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
-    Detector det;
-    det.radius = radius;
-    det.model_radius = model_radius;
-    det.flatness = flatness;
-    det.cos_sigma_g = cos_sigma_g;
-    det.theta_c = theta_c;
-    det.coincident_sq = (1e-6f * radius) * (1e-6f * radius);
+    const Detector det = make_detector(radius, model_radius, flatness, cos_sigma_g, theta_c);
     SurfaceModel model;
     const int end = g.start[g.cell] + g.count[g.cell];
     for (int s = g.start[g.cell]; s < end; ++s) {

@@ -15,18 +15,8 @@ __kernel void interior_upsampling(LR_COLOUR_PASS_ARGUMENTS, float radius, float 
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
-    Rule rule;
-    rule.radius = radius;
-    /* inclusive with slack: points inserted exactly gamma apart stay neighbours in float */
-    rule.radius_sq = radius * radius * (1.0f + 1e-5f);
-    rule.radius_max = radius_max;
-    rule.theta_c = theta_c;
-    rule.theta_min = theta_min;
-    rule.min_separation = min_separation;
-    rule.coincident_sq = (1e-6f * radius) * (1e-6f * radius);
-    rule.inv_sigma_f_sq = inv_sigma_f_sq;
-    rule.inv_g_scale = inv_g_scale;
-    rule.cap = cap;
+    const Rule rule = make_surface_rule(radius, radius_max, theta_c, theta_min, min_separation,
+                                        inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     /* The cell's count grows as its own insertions land in it: they are visited in turn. */
     for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {

@@ -11,24 +11,10 @@ __kernel void line_enhancing(LR_COLOUR_PASS_ARGUMENTS, float detect_radius, floa
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
-    Detector det;
-    det.radius = detect_radius;
-    det.model_radius = radius_max;
-    det.flatness = 0.0f;
-    det.cos_sigma_g = cos_sigma_g;
-    det.theta_c = theta_c;
-    det.coincident_sq = (1e-6f * detect_radius) * (1e-6f * detect_radius);
-    LineRule rule;
-    rule.radius = radius;
-    rule.reach = radius * sqrt(1.0f + 1e-5f);
-    rule.radius_max = radius_max;
-    rule.cos_half_angle = cos_half_angle;
-    rule.coincident = 1e-6f * radius;
-    rule.separation = 0.5f * radius;
-    rule.inv_sigma_f_sq = inv_sigma_f_sq;
-    rule.inv_g_scale = inv_g_scale;
-    rule.cap = cap;
-    const float reach_sq = detect_radius * detect_radius;
+    /* The line test reads no planes: no model radius, no flatness. */
+    const Detector det = make_detector(detect_radius, radius_max, 0.0f, cos_sigma_g, theta_c);
+    const LineRule rule =
+        make_line_rule(radius, radius_max, cos_half_angle, inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     int inserted[2];
     for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {
@@ -37,22 +23,9 @@ __kernel void line_enhancing(LR_COLOUR_PASS_ARGUMENTS, float detect_radius, floa
         if (!fill_line_point(&g, &rule, s, LR_ON_LINE_MEMBER, 0u, inserted, status, &counts)) {
             break;
         }
-        const int root = roots[s];
-        const float3 root_position = slot_position(&g, root);
-        bool stopped = false;
-        for (int i = 0; i < counts.y - before && !stopped; ++i) {
-            const int slot = inserted[i];
-            if (!(distance_sq(slot_position(&g, slot), root_position) <= reach_sq)) continue;
-            const int joins = near_line_feature(&g, &det, slot);
-            if (joins < 0) {
-                atomic_or(status, LR_OVERFLOW_PRIVATE);
-                stopped = true;
-            } else if (joins > 0) {
-                flags[slot] |= LR_SLOT_VISIT;
-                roots[slot] = root;
-            }
+        if (!join_chain(&g, &det, inserted, counts.y - before, roots[s], true, status, roots)) {
+            break;
         }
-        if (stopped) break;
     }
     add_counts(&g, counters, status, counts);
 }

@@ -29,8 +29,7 @@ namespace {
 constexpr cl_int kOverflowPrivate = 1;
 constexpr cl_int kOverflowCapacity = 2;
 constexpr cl_int kOverflowOutside = 4;
-constexpr cl_uchar kSlotVisit = 1;
-constexpr cl_uchar kSlotFeature = 4 | 8;  // LR_SLOT_LINE_FEATURE | LR_SLOT_SURFACE_FEATURE
+constexpr cl_uchar kSlotFeature = kSlotLineFeature | kSlotSurfaceFeature;
 
 // The private arrays a visit starts with; doubled on overflow up to the largest.
 constexpr int kStartNeighbours = 128;

@@ -19,6 +19,11 @@
 
 namespace lidar_refine::opencl {
 
+/// The slot flags of kernels/colour_pass.clh (LR_SLOT_*).
+inline constexpr cl_uchar kSlotVisit = 1;
+inline constexpr cl_uchar kSlotLineFeature = 4;
+inline constexpr cl_uchar kSlotSurfaceFeature = 8;
+
 struct ColourPassStage {
     std::string kernel;  ///< kernels/<kernel>.cl, its kernel of that name
     /// Cell width, metres: at least how far from a visited point (in x-y) its visit reads or

@@ -17,10 +17,6 @@ namespace {
 constexpr double kFlatnessFraction = 0.2;
 // Cells of the line pass, in its reach (boundary_upsampling_opencl.cpp says why).
 constexpr double kLineCellsPerReach = 4.0;
-// The flags of kernels/colour_pass.clh.
-constexpr cl_uchar kSlotVisit = 1;
-constexpr cl_uchar kLineFeature = 4;
-constexpr cl_uchar kSurfaceFeature = 8;
 
 }  // namespace
 
@@ -90,8 +86,8 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
     line.cap = 2;
     line.visit.assign(cloud.size(), 0);
     for (std::size_t i = 0; i < before; ++i) {
-        if ((flags[i] & kSurfaceFeature) != 0) ++counts.interior_features;
-        if ((flags[i] & kLineFeature) != 0) {
+        if ((flags[i] & kSlotSurfaceFeature) != 0) ++counts.interior_features;
+        if ((flags[i] & kSlotLineFeature) != 0) {
             ++counts.boundary_features;
             line.visit[i] = kSlotVisit;
         }
