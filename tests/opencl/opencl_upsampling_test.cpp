@@ -144,6 +144,20 @@ TEST(OpenClUpsampling, RealBuildingsGiveTheReferencesOutcome) {
     }
 }
 
+// The points a pass added after `before` on each side: the outcome rule with `separation` and
+// `reach`, and each side's new points within `radius` of the other's cloud (2% may not be).
+void expect_new_points_agree(const PointCloud& reference, const PointCloud& engine,
+                             std::size_t before, double separation, double reach, double radius) {
+    const UpsamplingOutcome wanted = measure_upsampling_outcome(reference, before);
+    const UpsamplingOutcome got = measure_upsampling_outcome(engine, before);
+    EXPECT_EQ(compare_upsampling_outcomes(wanted, got, separation, reach), "")
+        << "reference inserted " << wanted.inserted << ", engine " << got.inserted;
+    const auto reference_new = testing::positions_between(reference, before, reference.size());
+    const auto engine_new = testing::positions_between(engine, before, engine.size());
+    EXPECT_LE(uncovered_share(reference_new, engine.positions, radius), 0.02);
+    EXPECT_LE(uncovered_share(engine_new, reference.positions, radius), 0.02);
+}
+
 // Boundary up-sampling (algorithm.md 3.2) on the cloud the reference's interior pass gave: the
 // engine's line passes insert as many points within 5%, keep gamma / 2 from every point, stay
 // within reach of the originals, and cover what the reference's cover.
@@ -165,15 +179,8 @@ void expect_same_line_outcome(const std::string& name, Prepared prepared) {
         ASSERT_EQ(engine.labels[i], PointLabel::kInsertedBoundary);
         ASSERT_NEAR(engine_directions[i].norm(), 1.0, 1e-9);
     }
-    const UpsamplingOutcome wanted = measure_upsampling_outcome(reference, before);
-    const UpsamplingOutcome got = measure_upsampling_outcome(engine, before);
-    EXPECT_GT(wanted.inserted, 0u);
-    EXPECT_EQ(compare_upsampling_outcomes(wanted, got, 0.5 * up.gamma, up.gamma_max), "")
-        << "reference inserted " << wanted.inserted << ", engine " << got.inserted;
-    const auto reference_new = testing::positions_between(reference, before, reference.size());
-    const auto engine_new = testing::positions_between(engine, before, engine.size());
-    EXPECT_LE(uncovered_share(reference_new, engine.positions, up.gamma), 0.02);
-    EXPECT_LE(uncovered_share(engine_new, reference.positions, up.gamma), 0.02);
+    EXPECT_GT(measure_upsampling_outcome(reference, before).inserted, 0u);
+    expect_new_points_agree(reference, engine, before, 0.5 * up.gamma, up.gamma_max, up.gamma);
 }
 
 TEST(OpenClUpsampling, BoundaryPassGivesTheReferencesOutcome) {
@@ -219,15 +226,9 @@ void expect_same_enhancing_outcome(const std::string& name, Prepared prepared) {
         const double direction = engine_directions[i].norm();
         ASSERT_TRUE(direction == 0.0 || std::abs(direction - 1.0) < 1e-9) << direction;
     }
-    const UpsamplingOutcome wanted = measure_upsampling_outcome(reference, before);
-    const UpsamplingOutcome got = measure_upsampling_outcome(engine, before);
     const double separation = std::min(0.5, enhance.min_separation) * enhance.gamma_enhance;
-    EXPECT_EQ(compare_upsampling_outcomes(wanted, got, separation, up.gamma_max), "")
-        << "reference inserted " << wanted.inserted << ", engine " << got.inserted;
-    const auto reference_new = testing::positions_between(reference, before, reference.size());
-    const auto engine_new = testing::positions_between(engine, before, engine.size());
-    EXPECT_LE(uncovered_share(reference_new, engine.positions, enhance.gamma_enhance), 0.02);
-    EXPECT_LE(uncovered_share(engine_new, reference.positions, enhance.gamma_enhance), 0.02);
+    expect_new_points_agree(reference, engine, before, separation, up.gamma_max,
+                            enhance.gamma_enhance);
 }
 
 TEST(OpenClUpsampling, FeatureEnhancingGivesTheReferencesOutcome) {
