@@ -207,7 +207,7 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
         cl_command_queue queue = session.queue();
         cl_context context = session.context();
 
-        // Slot fields: positions hi/lo, normals, visit flags, the line fields (placeholders
+        // Slot fields: positions hi/lo, normals, visit flags, the line fields (buffers
         // of one element for the other passes); empty slots zero.
         const auto& slot_of = grid.slot_of_point();
         SlotBuffers slots(context);
