@@ -21,6 +21,7 @@
 #include "support/opencl_fixtures.hpp"
 #include "support/reference_fixtures.hpp"
 #include "support/upsampling_fixtures.hpp"
+#include "synth/synth.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -237,6 +238,54 @@ TEST(OpenClUpsampling, FeatureEnhancingGivesTheReferencesOutcome) {
     }
     for (const testing::NamedCloud& input : testing::real_building_inputs()) {
         expect_same_enhancing_outcome(input.name, prepare(input.cloud));
+    }
+}
+
+// Against analytic truth: the whole default refine of scenes with noise on both backends; the
+// engine's inserted points lie as close to the true roofs (mean distance within 10% of the
+// reference's, plus 1 mm) and as few lie outside the true footprint (x-y, more than 0.1 s out)
+// as the reference's, within 5% of the reference's count and one point.
+TEST(OpenClUpsampling, InsertedPointsMatchTheReferenceAgainstTruth) {
+    std::uint64_t seed = 40;
+    for (const char* name : {"gable", "hip", "l-shape", "square-hole", "round"}) {
+        SCOPED_TRACE(name);
+        SceneOptions options;
+        options.sampling = Sampling::kScanlines;
+        options.noise_sigma = 0.05;
+        options.seed = ++seed;
+        const SyntheticScene scene = make_scene(name, options);
+        const double s = scene.nominal_spacing;
+        struct Measure {
+            double mean_error = 0.0;
+            std::size_t outside = 0, inserted = 0;
+        };
+        auto measure = [&](Backend& backend) {
+            PointCloud cloud = scene.cloud;
+            testing::refine_with(cloud, s, RefineSteps{}, {}, &backend);
+            Measure m;
+            for (std::size_t i = cloud.original_count; i < cloud.size(); ++i) {
+                const Eigen::Vector3d world = cloud.world(i);
+                m.mean_error += scene.truth->distance_to_surface(world);
+                if (!scene.truth->inside_footprint(world) &&
+                    scene.truth->distance_to_outline(world) > 0.1 * s) {
+                    ++m.outside;
+                }
+                ++m.inserted;
+            }
+            if (m.inserted > 0) m.mean_error /= static_cast<double>(m.inserted);
+            return m;
+        };
+        const auto reference_backend = make_reference_backend();
+        const Measure reference = measure(*reference_backend);
+        const Measure engine = measure(testing::shared_opencl_backend());
+        ASSERT_GT(reference.inserted, 0u);
+        EXPECT_NEAR(static_cast<double>(engine.inserted), static_cast<double>(reference.inserted),
+                    0.05 * static_cast<double>(reference.inserted) + 1.0);
+        EXPECT_LE(engine.mean_error, 1.1 * reference.mean_error + 0.001)
+            << "reference " << reference.mean_error;
+        EXPECT_LE(static_cast<double>(engine.outside),
+                  1.05 * static_cast<double>(reference.outside) + 1.0)
+            << "reference " << reference.outside;
     }
 }
 
