@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,7 +35,7 @@ constexpr cl_uchar kSlotFeature = kSlotLineFeature | kSlotSurfaceFeature;
 constexpr int kStartNeighbours = 128;
 constexpr int kMostNeighbours = 8192;
 constexpr int kStartTried = 64;
-// Reruns for room at most: each doubles something, so this is far past any real cloud.
+// Runs for room at most: each grows what ran out, so this is far past any real cloud.
 constexpr int kMostRuns = 24;
 
 struct Limits {
