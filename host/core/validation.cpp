@@ -1,5 +1,6 @@
 #include "core/validation.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "lidar_refine/error.hpp"
@@ -42,6 +43,18 @@ void require_labels(const PointCloud& cloud, const std::string& stage) {
 
 void require_roof_blocks(const PointCloud& cloud, const std::string& stage) {
     require_per_point(cloud, cloud.roof_blocks.size(), stage, "roof blocks (compute_roof_blocks)");
+}
+
+void require_original_points(const PointCloud& cloud, const std::string& stage) {
+    if (cloud.original_count == 0 || cloud.original_count > cloud.size()) {
+        throw InputError(stage + ": the cloud claims " + std::to_string(cloud.original_count) +
+                         " original points of " + std::to_string(cloud.size()) +
+                         " (needs at least one)");
+    }
+}
+
+bool is_unit_vector(const Eigen::Vector3d& v) {
+    return v.allFinite() && std::abs(v.squaredNorm() - 1.0) < 1e-6;
 }
 
 }  // namespace lidar_refine

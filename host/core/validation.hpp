@@ -23,4 +23,11 @@ void require_labels(const PointCloud& cloud, const std::string& stage);
 /// Throws InputError unless the cloud has a roof block per point.
 void require_roof_blocks(const PointCloud& cloud, const std::string& stage);
 
+/// Throws InputError unless the cloud's original points are at least one and at most all of
+/// them (the up-sampling passes copy attributes from the nearest original).
+void require_original_points(const PointCloud& cloud, const std::string& stage);
+
+/// Whether a normal or direction is usable: finite and of unit length within 1e-6.
+bool is_unit_vector(const Eigen::Vector3d& v);
+
 }  // namespace lidar_refine

@@ -8,27 +8,17 @@
 #include "opencl/opencl_backend.hpp"
 
 namespace lidar_refine::opencl {
-namespace {
-
-constexpr double kLineCellsPerReach = 4.0;
-
-}  // namespace
 
 PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
                                             std::vector<Eigen::Vector3d>& directions,
                                             const GapFillRule& rule) {
-    require_original_points(cloud);
     directions.resize(cloud.size(), Eigen::Vector3d::Zero());
     ColourPassStage stage;
     stage.kernel = "boundary_upsampling";
     // A visit reads end points within radius_max, base points at most radius_max / 2 away, the
     // line projector's points within radius_max of those, and the separation test (radius / 2)
-    // around the moved point, at most 1.5 radius_max away; 1% over, for rounding. Cells 4 times
-    // that: a boundary line is filled in one sweep along it within a cell, and every cell edge
-    // it crosses is a seam where two fills meet (on the two-blocks scene the engine inserted
-    // 147, 153 and 157 points at 1, 2 and 4 times, the reference 158); the pass is light, so
-    // the fewer, larger cells cost little.
-    stage.width = kLineCellsPerReach * 1.01 * (1.5 * rule.radius_max + 0.5 * rule.radius);
+    // around the moved point, at most 1.5 radius_max away.
+    stage.width = line_pass_width(rule.radius_max, 0.5 * rule.radius);
     stage.lines = true;
     stage.label = rule.label;
     stage.progress = rule.progress;

@@ -179,22 +179,14 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
 
 }  // namespace
 
-bool is_unit_vector(const Eigen::Vector3d& v) {
-    return v.allFinite() && std::abs(v.squaredNorm() - 1.0) < 1e-6;
-}
-
-void require_original_points(const PointCloud& cloud) {
-    if (cloud.original_count == 0 || cloud.original_count > cloud.size()) {
-        throw InputError("upsample: the cloud claims " + std::to_string(cloud.original_count) +
-                         " original points of " + std::to_string(cloud.size()) +
-                         " (needs at least one)");
-    }
+double line_pass_width(double radius_max, double beyond) {
+    return 4.0 * 1.01 * (1.5 * radius_max + beyond);
 }
 
 PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                              std::vector<Eigen::Vector3d>* directions,
                              const ColourPassStage& stage) {
-    require_original_points(cloud);
+    require_original_points(cloud, "upsample");
     const std::size_t n = cloud.size();
     if (stage.lines) directions->resize(n, Eigen::Vector3d::Zero());
     const double width = stage.width;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/validation.hpp"
 #include "lidar_refine/point_cloud.hpp"
 #include "opencl/runtime/kernel_args.hpp"
 #include "opencl/runtime/session.hpp"
@@ -62,10 +63,12 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                              std::vector<Eigen::Vector3d>* directions,
                              const ColourPassStage& stage);
 
-/// Whether a normal or direction is a unit vector within 1e-6 (the reference's test).
-bool is_unit_vector(const Eigen::Vector3d& v);
-
-/// The reference's check of the cloud's original count (InputError).
-void require_original_points(const PointCloud& cloud);
+/// Cell width of a line pass (boundary up-sampling, boundary enhancing) whose visit reads end
+/// points within `radius_max` and at most `beyond` metres past the moved point: 4 times the
+/// reach 1.5 radius_max + beyond (1% over, for rounding). A boundary line is filled in one run
+/// along it within a cell, and every cell edge it crosses is a seam where two runs meet (on the
+/// two-blocks scene the engine inserted 147, 153 and 157 points at 1, 2 and 4 times, the
+/// reference 158); the line passes are light, so fewer, larger cells cost little.
+double line_pass_width(double radius_max, double beyond);
 
 }  // namespace lidar_refine::opencl

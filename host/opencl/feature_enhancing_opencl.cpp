@@ -11,25 +11,15 @@
 #include "opencl/opencl_backend.hpp"
 
 namespace lidar_refine::opencl {
-namespace {
-
-// The reference's kFlatnessFraction: a face's RMS distance from its plane, in gamma_e.
-constexpr double kFlatnessFraction = 0.2;
-// Cells of the line pass, in its reach (boundary_upsampling_opencl.cpp says why).
-constexpr double kLineCellsPerReach = 4.0;
-
-}  // namespace
-
 FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
                                               std::vector<Eigen::Vector3d>& directions,
                                               double detect_radius, double sigma_g,
                                               const GapFillRule& interior,
                                               const GapFillRule& boundary) {
-    require_original_points(cloud);
     const auto start = Clock::now();
     const std::size_t before = cloud.size();
     directions.resize(before, Eigen::Vector3d::Zero());
-    const double flatness = kFlatnessFraction * interior.radius;
+    const double flatness = kFeatureFlatnessFraction * interior.radius;
     const auto cos_sigma_g = static_cast<float>(std::cos(sigma_g));
     const double sigma_f = interior.radius_max / 2.0;
     const auto inv_sigma_f_sq = static_cast<float>(1.0 / (sigma_f * sigma_f));
@@ -78,8 +68,10 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
 
     ColourPassStage line;
     line.kernel = "line_enhancing";
-    line.width = kLineCellsPerReach * 1.01 *
-                 (1.5 * boundary.radius_max + std::max(0.5 * boundary.radius, detect_radius));
+    // As boundary up-sampling's, and the line test of what it inserted within the detector's
+    // radius.
+    line.width =
+        line_pass_width(boundary.radius_max, std::max(0.5 * boundary.radius, detect_radius));
     line.lines = true;
     line.roots = true;
     line.label = boundary.label;

@@ -9,7 +9,6 @@
 namespace lidar_refine::opencl {
 
 PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule& rule) {
-    require_original_points(cloud);
     ColourPassStage stage;
     stage.kernel = "interior_upsampling";
     // Everything a visit reads or writes lies within this of the visited point in x-y: its

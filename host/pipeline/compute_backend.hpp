@@ -59,6 +59,11 @@ struct PassCounts {
     PassCounts& operator+=(const PassCounts& other);
 };
 
+/// Feature enhancing's faces: their points lie within this fraction of gamma_e (RMS) of their
+/// fitted plane; rougher neighbourhoods (vegetation, clutter) are not faces (docs/decisions.md,
+/// "Feature enhancing"). Both backends' detectors read it.
+inline constexpr double kFeatureFlatnessFraction = 0.2;
+
 /// What feature enhancing did.
 struct FeatureCounts {
     std::size_t interior_features = 0;  ///< points found near a normal discontinuity

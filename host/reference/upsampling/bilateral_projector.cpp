@@ -22,7 +22,7 @@ std::pair<double, double> BilateralProjector::surface_offsets(
     const Eigen::Vector3d& base, const Eigen::Vector3d& normal_p,
     const Eigen::Vector3d& normal_q) const {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    const bool has_q = is_unit(normal_q);
+    const bool has_q = is_unit_vector(normal_q);
     state_.neighbours(base, params_.radius, found_);
     const auto& positions = state_.positions();
     const auto& normals = state_.normals();

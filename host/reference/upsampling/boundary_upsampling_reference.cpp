@@ -30,7 +30,7 @@ LineGapFiller::LineGapFiller(InsertionState& state, const GapFillRule& params)
 void LineGapFiller::fill(std::size_t b, PassCounts& counts) {
     const Eigen::Vector3d centre = state_.positions()[b];
     const Eigen::Vector3d direction = state_.directions()[b];
-    if (!is_unit(direction) || !is_unit(state_.normals()[b])) return;
+    if (!is_unit_vector(direction) || !is_unit_vector(state_.normals()[b])) return;
     ++counts.visited;
     const std::int32_t block = state_.cloud().roof_blocks[b];
     int inserted = 0;
@@ -82,7 +82,7 @@ bool LineGapFiller::try_end_points(std::size_t b, const Eigen::Vector3d& centre,
         const Eigen::Vector3d base = centre + std::min(0.5, params_.radius / t) * (qp - centre);
         const Eigen::Vector3d along_b = projector_.line_offset(base, direction, block);
         const Eigen::Vector3d direction_q = state_.directions()[q.index];
-        const double move_q = is_unit(direction_q)
+        const double move_q = is_unit_vector(direction_q)
                                   ? projector_.line_offset(base, direction_q, block).norm()
                                   : std::numeric_limits<double>::infinity();
         const double move_b = along_b.norm();

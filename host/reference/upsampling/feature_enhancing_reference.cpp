@@ -29,9 +29,6 @@ namespace {
 constexpr double kCoincidentFraction = 1e-9;
 // The fewest points a face is fitted from: a plane through fewer is not evidence of one.
 constexpr std::size_t kMinPlanePoints = 3;
-// A face's points lie within this fraction of gamma_e (RMS) of its fitted plane; rougher
-// neighbourhoods (vegetation, clutter) are not faces (docs/decisions.md, "Feature enhancing").
-constexpr double kFlatnessFraction = 0.2;
 
 struct Plane {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
@@ -100,7 +97,7 @@ class FeatureDetector {
     bool near_surface_feature(std::size_t p) {
         const Eigen::Vector3d centre = state_.positions()[p];
         const Eigen::Vector3d normal = state_.normals()[p];
-        if (!is_unit(normal)) return false;
+        if (!is_unit_vector(normal)) return false;
         state_.neighbours(centre, radius_, found_);
         all_.clear();
         similar_.clear();
@@ -151,7 +148,7 @@ class FeatureDetector {
         const Eigen::Vector3d centre = state_.positions()[b];
         const Eigen::Vector3d direction = state_.directions()[b];
         const Eigen::Vector3d normal = state_.normals()[b];
-        if (!is_unit(direction) || !is_unit(normal)) return false;
+        if (!is_unit_vector(direction) || !is_unit_vector(normal)) return false;
         state_.boundary_neighbours(centre, radius_, state_.cloud().roof_blocks[b], found_);
         similar_.clear();
         for (const Neighbour& nb : found_) {
@@ -305,7 +302,7 @@ FeatureCounts ReferenceBackend::enhance_features(PointCloud& cloud,
     const auto detect_start = Clock::now();
     InsertionState state(cloud, directions, interior.radius_max);
     FeatureCounts counts;
-    const double flatness = kFlatnessFraction * interior.radius;
+    const double flatness = kFeatureFlatnessFraction * interior.radius;
     FeatureDetector surface_test(state, detect_radius, interior.radius_max, flatness, sigma_g,
                                  interior.theta_c);
     FeatureDetector line_test(state, detect_radius, interior.radius_max, flatness, sigma_g,

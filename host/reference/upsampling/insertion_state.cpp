@@ -4,17 +4,13 @@
 
 #include <algorithm>
 
-#include "lidar_refine/error.hpp"
+#include "core/validation.hpp"
 
 namespace lidar_refine::reference {
 namespace {
 
 std::vector<Eigen::Vector3d> original_positions(const PointCloud& cloud) {
-    if (cloud.original_count == 0 || cloud.original_count > cloud.size()) {
-        throw InputError("upsample: the cloud claims " + std::to_string(cloud.original_count) +
-                         " original points of " + std::to_string(cloud.size()) +
-                         " (needs at least one)");
-    }
+    require_original_points(cloud, "upsample");
     return {cloud.positions.begin(),
             cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count)};
 }

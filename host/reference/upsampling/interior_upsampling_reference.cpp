@@ -20,10 +20,6 @@ using GapKey = std::pair<std::int64_t, std::int64_t>;
 
 }  // namespace
 
-bool is_unit(const Eigen::Vector3d& v) {
-    return v.allFinite() && std::abs(v.squaredNorm() - 1.0) < 1e-6;
-}
-
 SurfaceGapFiller::SurfaceGapFiller(InsertionState& state, const GapFillRule& params,
                                    SurfacePlacement placement)
     : state_(state),
@@ -36,7 +32,7 @@ void SurfaceGapFiller::fill(std::size_t p, PassCounts& counts) {
     // Copies: insertions may move the cloud's storage.
     const Eigen::Vector3d centre = state_.positions()[p];
     const Eigen::Vector3d normal = state_.normals()[p];
-    if (!is_unit(normal)) return;
+    if (!is_unit_vector(normal)) return;
     ++counts.visited;
     const TangentFrame frame = tangent_frame(normal);
     const double radius_sq = inclusive_radius_sq(params_.radius);

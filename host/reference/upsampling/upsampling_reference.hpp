@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/validation.hpp"
 #include "lidar_refine/point_cloud.hpp"
 #include "neighbours/neighbours.hpp"
 #include "reference/reference_backend.hpp"
@@ -16,9 +17,6 @@
 #include "reference/upsampling/insertion_state.hpp"
 
 namespace lidar_refine::reference {
-
-/// Whether a normal or direction is usable: finite and of unit length within 1e-6.
-bool is_unit(const Eigen::Vector3d& v);
 
 /// Where an insertion lands, given its base point (on the segment from the visited point towards
 /// the end point): sets the inserted position and normal, or returns false to try the next end
