@@ -15,6 +15,7 @@ namespace {
 
 // A query reads this many cells on each side of its own: cells are max_radius / kReach wide.
 constexpr std::int64_t kReach = 2;
+static_assert(2 * kReach + 1 == 5, "GridIndex::kMaxSpans holds a query's rows");
 // Cells a little wider than max_radius / kReach: a neighbour within the radius then lies at most
 // kReach cells away even after the rounding of (x - min_x) / cell_size.
 constexpr double kCellWidening = 1.0 + 1e-9;
@@ -157,15 +158,12 @@ inline double GridIndex::distance_sq_to(const Eigen::Vector3d& query, std::uint3
     return distance_sq;
 }
 
-void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
-                              std::vector<Neighbour>& out) const {
-    out.clear();
-    if (!(radius >= 0.0) || index_of_.empty()) return;
+std::size_t GridIndex::query_spans(const Eigen::Vector3d& query, double radius, Span* spans) const {
+    if (!(radius >= 0.0) || index_of_.empty()) return 0;
     if (radius > cell_size_ * static_cast<double>(kReach)) {
         throw InvalidParameter("neighbours: grid query radius " + std::to_string(radius) +
                                " exceeds the grid's cells");
     }
-    const double radius_sq = radius * radius;
     // A query more than kReach cells beyond the points has no neighbours (and its cell number
     // might not fit an integer).
     const double fx = std::floor((query.x() - min_x_) / cell_size_);
@@ -173,7 +171,7 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
     const auto reach = static_cast<double>(kReach);
     if (!(fx >= -reach && fx <= static_cast<double>(columns_) + reach && fy >= -reach &&
           fy <= static_cast<double>(rows_) + reach)) {
-        return;
+        return 0;
     }
     const auto qx = static_cast<std::int64_t>(fx);
     const auto qy = static_cast<std::int64_t>(fy);
@@ -182,13 +180,40 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
     const std::int64_t x1 = std::min<std::int64_t>(qx + kReach, columns_ - 1);
     const std::int64_t y0 = std::max<std::int64_t>(qy - kReach, 0);
     const std::int64_t y1 = std::min<std::int64_t>(qy + kReach, rows_ - 1);
-    if (x0 > x1 || y0 > y1) return;
-    std::pair<std::uint32_t, std::uint32_t> spans[2 * kReach + 1];
-    std::size_t candidates = 0;
-    for (std::int64_t y = y0; y <= y1; ++y) {
-        spans[y - y0] = row_span(y, x0, x1);
-        candidates += spans[y - y0].second - spans[y - y0].first;
+    if (x0 > x1 || y0 > y1) return 0;
+    for (std::int64_t y = y0; y <= y1; ++y) spans[y - y0] = row_span(y, x0, x1);
+    return static_cast<std::size_t>(y1 - y0 + 1);
+}
+
+bool GridIndex::nearest(const Eigen::Vector3d& query, double radius, Neighbour& out) const {
+    Span spans[kMaxSpans];
+    const std::size_t rows = query_spans(query, radius, spans);
+    bool found = false;
+    double best_sq = radius * radius;
+    std::uint32_t best_index = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::uint32_t s = spans[r].first; s < spans[r].second; ++s) {
+            const double distance_sq = distance_sq_to(query, s);
+            if (!(distance_sq <= best_sq)) continue;
+            if (found && distance_sq == best_sq && index_of_[s] > best_index) continue;
+            found = true;
+            best_sq = distance_sq;
+            best_index = index_of_[s];
+        }
     }
+    if (found) out = Neighbour{best_index, best_sq};
+    return found;
+}
+
+void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
+                              std::vector<Neighbour>& out) const {
+    out.clear();
+    Span spans[kMaxSpans];
+    const std::size_t rows = query_spans(query, radius, spans);
+    if (rows == 0) return;
+    const double radius_sq = radius * radius;
+    std::size_t candidates = 0;
+    for (std::size_t r = 0; r < rows; ++r) candidates += spans[r].second - spans[r].first;
     // Sorted as 64-bit keys, (the squared distance rounded to float, the sorted slot): integer
     // compares and 8-byte moves, twice as fast as sorting the (distance, index) pairs. Rounding
     // to float keeps the order of unequal keys (it is monotonic), so only keys that tie in their
@@ -198,8 +223,8 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
     thread_local std::vector<std::uint64_t> keys;
     keys.resize(candidates);
     std::size_t count = 0;
-    for (std::int64_t y = y0; y <= y1; ++y) {
-        for (std::uint32_t s = spans[y - y0].first; s < spans[y - y0].second; ++s) {
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::uint32_t s = spans[r].first; s < spans[r].second; ++s) {
             const double distance_sq = distance_sq_to(query, s);
             const auto rounded = static_cast<float>(distance_sq);
             std::uint32_t bits = 0;

@@ -34,7 +34,19 @@ class GridIndex {
     void radius_search(const Eigen::Vector3d& query, double radius,
                        std::vector<Neighbour>& out) const;
 
+    /// The nearest point within 3D distance `radius` (inclusive, <= max_radius) of `query` by
+    /// (distance, index): the first of radius_search's answer, and PointIndex::knn_search's
+    /// with k = 1 when that lies within `radius`. False when no point does.
+    bool nearest(const Eigen::Vector3d& query, double radius, Neighbour& out) const;
+
   private:
+    using Span = std::pair<std::uint32_t, std::uint32_t>;
+    static constexpr std::size_t kMaxSpans = 5;  // rows a query reads: 2 kReach + 1
+
+    // The rows of sorted points a query of `radius` at `query` reads, into `spans`; returns how
+    // many (0: none, the query lies beyond the points).
+    std::size_t query_spans(const Eigen::Vector3d& query, double radius, Span* spans) const;
+
     // The sorted points [begin, end) of the cells x0..x1 of grid row y: consecutive cells of a
     // row are consecutive in the sorted order.
     std::pair<std::uint32_t, std::uint32_t> row_span(std::int64_t y, std::int64_t x0,

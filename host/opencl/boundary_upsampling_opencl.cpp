@@ -19,6 +19,7 @@ PassCounts OpenClBackend::upsample_boundary(PointCloud& cloud,
     // line projector's points within radius_max of those, and the separation test (radius / 2)
     // around the moved point, at most 1.5 radius_max away.
     stage.width = line_pass_width(rule.radius_max, 0.5 * rule.radius);
+    stage.nearest_reach = rule.radius_max;
     stage.lines = true;
     stage.label = rule.label;
     stage.progress = rule.progress;

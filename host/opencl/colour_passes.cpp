@@ -12,12 +12,16 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
 #include "lidar_refine/error.hpp"
+#include "neighbours/grid_index.hpp"
 #include "neighbours/neighbours.hpp"
 #include "opencl/colour_grid.hpp"
 #include "pipeline/progress_meter.hpp"
@@ -138,11 +142,18 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
             point_on_line.push_back(on_line[s]);
         }
     }
+    // The nearest original (the reference's rule, InsertionState::insert): on a grid within the
+    // stage's reach, where nearly every inserted point finds it, by a k-d tree beyond.
+    const std::vector<Eigen::Vector3d> original_positions(
+        cloud.positions.begin(),
+        cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count));
+    std::optional<GridIndex> near_grid;
+    if (GridIndex::fits(original_positions, stage.nearest_reach)) {
+        near_grid.emplace(original_positions, stage.nearest_reach);
+    }
+    std::once_flag tree_once;
+    std::unique_ptr<PointIndex> tree;
     std::vector<std::size_t> nearest(slots.size());
-    const PointIndex originals(
-        {cloud.positions.begin(),
-         cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count)},
-        SearchSpace::k3d);
     parallel_for_chunks(slots.size(), [&](std::size_t begin, std::size_t end) {
         std::vector<Neighbour> found;
         for (std::size_t k = begin; k < end; ++k) {
@@ -154,8 +165,15 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
                     point_directions[k].setZero();
                 }
             }
-            originals.knn_search(points[k], 1, found);
-            nearest[k] = found.front().index;
+            Neighbour closest{0, 0.0};
+            if (!near_grid || !near_grid->nearest(points[k], stage.nearest_reach, closest)) {
+                std::call_once(tree_once, [&] {
+                    tree = std::make_unique<PointIndex>(original_positions, SearchSpace::k3d);
+                });
+                tree->knn_search(points[k], 1, found);
+                closest = found.front();
+            }
+            nearest[k] = closest.index;
         }
     });
     for (std::size_t k = 0; k < slots.size(); ++k) {
@@ -192,6 +210,11 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
     const double width = stage.width;
     Limits limits;
     ProgressMeter meter(stage.progress, std::chrono::milliseconds(250), 1);
+    // The detection kernel's flags, point by point, once it ran without overflow: it reads the
+    // originals alone, relative to cell corners that no room changes, so a rerun would find
+    // the same points; the reruns upload these instead of launching it again.
+    std::vector<cl_uchar> detected;
+    double detection_seconds = 0.0;
     for (int run = 0;; ++run) {
         const ColourGrid grid(cloud.positions, width, limits.room);
         const std::size_t stride = grid.slot_count();
@@ -212,6 +235,7 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
             return static_cast<float>(cloud.normals[i][c]);
         });
         upload_slots(queue, slots.flags, stride, slot_of, [&](std::size_t i) {
+            if (!detected.empty()) return detected[i];
             return static_cast<cl_uchar>(stage.visit[i] != 0 ? kSlotVisit : 0);
         });
         if (stage.lines) {
@@ -285,19 +309,21 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
             const std::size_t offset = grid.colour_offset(colour);
             launch_cells(kernel, offset, grid.colour_offset(colour + 1) - offset, stage.arguments);
         };
-        double detection_seconds = 0.0;
-        if (!stage.detect_kernel.empty()) {
+        if (!stage.detect_kernel.empty() && detected.empty()) {
             const auto detect_start = Clock::now();
             launch_cells(session.kernel(stage.detect_kernel, options), 0, cells,
                          stage.detect_arguments);
-            session.finish();
+            const bool complete = status_dev.download(queue)[0] == 0;
             detection_seconds = seconds_since(detect_start);
+            const std::vector<cl_uchar> flags = slots.flags.download(queue);
+            if (complete) {
+                detected.resize(n);
+                for (std::size_t i = 0; i < n; ++i) detected[i] = flags[slot_of[i]];
+            }
             // Feature enhancing inserts around the points detection found, about 6 each on
             // the city tile, most in the feature point's cell: room for 8 a feature there and
-            // 2 in each neighbour, set once, before the first sweep (a rerun repeats the
-            // detection, which finds the same points).
+            // 2 in each neighbour, set once, before the first sweep.
             if (run == 0 && stage.room_per_feature > 0) {
-                const std::vector<cl_uchar> flags = slots.flags.download(queue);
                 bool grown = false;
                 for (std::size_t c = 0; c < cells; ++c) {
                     int features = 0;

@@ -30,6 +30,10 @@ struct ColourPassStage {
     /// Cell width, metres: at least how far from a visited point (in x-y) its visit reads or
     /// writes.
     double width = 0.0;
+    /// How far from an original the inserted points lie, nearly all (metres, > 0: the rule's
+    /// radius_max): their nearest original is looked up on a grid within it, by a k-d tree
+    /// beyond.
+    double nearest_reach = 0.0;
     /// Line passes: slots carry boundary directions, roof blocks and on-line flags (boundary
     /// labels), and inserted points take the visited point's direction and roof block.
     bool lines = false;

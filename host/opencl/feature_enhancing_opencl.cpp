@@ -32,6 +32,7 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
     // base point, then its projection on a plane through points within radius_max) and tests
     // what it inserted within radius_max of it. 1% over, for rounding.
     surface.width = 1.01 * (2.0 * interior.radius + 2.0 * interior.radius_max);
+    surface.nearest_reach = interior.radius_max;
     surface.lines = true;
     surface.roots = true;
     surface.label = interior.label;
@@ -72,6 +73,7 @@ FeatureCounts OpenClBackend::enhance_features(PointCloud& cloud,
     // radius.
     line.width =
         line_pass_width(boundary.radius_max, std::max(0.5 * boundary.radius, detect_radius));
+    line.nearest_reach = boundary.radius_max;
     line.lines = true;
     line.roots = true;
     line.label = boundary.label;

@@ -15,6 +15,7 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
     // neighbours (radius_max), the projector's around a base point (radius + radius_max) and
     // the separation test around the inserted point (+ min_separation). 1% over, for rounding.
     stage.width = 1.01 * (rule.radius + rule.radius_max + rule.min_separation);
+    stage.nearest_reach = rule.radius_max;
     stage.label = rule.label;
     stage.progress = rule.progress;
     stage.cap = rule.cap;

@@ -87,6 +87,43 @@ TEST(GridIndex, QueriesAwayFromThePointsAreAnsweredToo) {
     }
 }
 
+TEST(GridIndex, NearestEqualsTheTreesNearestWithinTheRadius) {
+    // Queries off the points (half a spacing away, and the points themselves, where duplicates
+    // tie): the grid's nearest is the tree's first of k = 1 whenever that lies within the
+    // radius, and none otherwise.
+    for (const Cloud& c : clouds()) {
+        const GridIndex grid(c.points, c.radius);
+        const PointIndex tree(c.points, SearchSpace::k3d);
+        std::vector<Neighbour> want;
+        std::size_t found = 0, beyond = 0;
+        for (std::size_t i = 0; i < c.points.size(); ++i) {
+            for (const Eigen::Vector3d& shift :
+                 {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.13, -0.21, 0.07),
+                  Eigen::Vector3d(0.9 * c.radius, 0.4 * c.radius, 0.6 * c.radius)}) {
+                const Eigen::Vector3d q = c.points[i] + shift;
+                tree.knn_search(q, 1, want);
+                Neighbour got{0, 0.0};
+                const bool has = grid.nearest(q, 0.5 * c.radius, got);
+                const bool within = want.front().distance_sq <= 0.25 * c.radius * c.radius;
+                ASSERT_EQ(has, within) << c.name << ", point " << i;
+                if (!has) {
+                    ++beyond;
+                    continue;
+                }
+                ++found;
+                EXPECT_EQ(got.index, want.front().index) << c.name << ", point " << i;
+                EXPECT_EQ(got.distance_sq, want.front().distance_sq) << c.name << ", point " << i;
+            }
+        }
+        EXPECT_GT(found, c.points.size()) << c.name;
+        EXPECT_GT(beyond, 0u) << c.name;
+    }
+    const GridIndex empty({}, 1.0);
+    Neighbour none{7, 1.0};
+    EXPECT_FALSE(empty.nearest({0, 0, 0}, 1.0, none));
+    EXPECT_EQ(none.index, 7u);
+}
+
 TEST(GridIndex, RejectsWhatItCannotAnswer) {
     std::vector<Eigen::Vector3d> points{{0, 0, 0}, {1, 0, 0}};
     EXPECT_THROW(GridIndex(points, 0.0), InvalidParameter);
