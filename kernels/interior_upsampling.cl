@@ -18,8 +18,9 @@ __kernel void interior_upsampling(LR_COLOUR_PASS_ARGUMENTS, float radius, float 
     const Rule rule = make_surface_rule(radius, radius_max, theta_c, theta_min, min_separation,
                                         inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
-    /* The cell's count grows as its own insertions land in it: they are visited in turn. */
-    for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {
+    /* What lands in the cell from here on waits for the next sweep (take_visit). */
+    const int end = g.start[g.cell] + g.count[g.cell];
+    for (int s = g.start[g.cell]; s < end; ++s) {
         if (!take_visit(&g, s)) continue;
         if (!fill_point(&g, &rule, s, 0, 0, status, &counts)) break;
     }

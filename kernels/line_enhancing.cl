@@ -17,7 +17,9 @@ __kernel void line_enhancing(LR_COLOUR_PASS_ARGUMENTS, float detect_radius, floa
         make_line_rule(radius, radius_max, cos_half_angle, inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     int inserted[2];
-    for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {
+    /* What lands in the cell from here on waits for the next sweep (take_visit). */
+    const int end = g.start[g.cell] + g.count[g.cell];
+    for (int s = g.start[g.cell]; s < end; ++s) {
         if (!take_visit(&g, s)) continue;
         const int before = counts.y;
         if (!fill_line_point(&g, &rule, s, LR_ON_LINE_MEMBER, 0u, inserted, status, &counts)) {

@@ -20,7 +20,9 @@ __kernel void surface_enhancing(LR_COLOUR_PASS_ARGUMENTS, float detect_radius, f
     int4 counts = (int4)(0);
     int inserted[LR_MAX_INSERTED];
     SurfaceModel model;
-    for (int s = g.start[g.cell]; s < g.start[g.cell] + g.count[g.cell]; ++s) {
+    /* What lands in the cell from here on waits for the next sweep (take_visit). */
+    const int end = g.start[g.cell] + g.count[g.cell];
+    for (int s = g.start[g.cell]; s < end; ++s) {
         if (!take_visit(&g, s)) continue;
         const int feature = near_surface_feature(&g, &det, s, &model);
         if (feature < 0) {

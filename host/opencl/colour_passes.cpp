@@ -1,6 +1,8 @@
 // The colour passes of the engine's up-sampling (docs/decisions.md, "Engine up-sampling: colour
-// passes"). A sweep runs the 9 colours in order; a point inserted into a cell whose colour already
-// ran waits for the next sweep; sweeps repeat until one inserts nothing. A run that overflows its
+// passes"). A sweep runs the 9 colours in order and visits one generation: the points waiting
+// when it starts, while what they insert waits for the next sweep, as the reference's queue visits
+// every point it holds before what they add; sweeps repeat until one inserts nothing. A run that
+// overflows its
 // room (a cell's slots, the private arrays, the grid's extent) is run again from the start with
 // more, so what comes out never depends on the room. The inserted points are appended in slot order
 // (by cell, then as each cell received them), with the attributes of their nearest original point.
@@ -276,9 +278,11 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
         status_dev.upload(queue, std::vector<cl_int>(2, 0));
 
         const std::string options = build_options(limits, stage);
-        // A launch of `kernel` over `count` cells from colour_cells[offset] (a colour's cells, or
-        // every cell for the detection kernel) with `arguments` after the common ones.
-        auto launch_cells = [&](cl_kernel kernel, std::size_t offset, std::size_t count,
+        // A launch of `kernel` in sweep `sweep` over `count` cells from colour_cells[offset] (a
+        // colour's cells, or every cell for the detection kernel) with `arguments` after the
+        // common ones.
+        auto launch_cells = [&](cl_kernel kernel, std::size_t sweep, std::size_t offset,
+                                std::size_t count,
                                 const std::function<void(KernelArgs&)>& arguments) {
             KernelArgs args(kernel);
             args.buffer(slots.positions)
@@ -297,6 +301,7 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                 .value(static_cast<std::int32_t>(offset))
                 .value(static_cast<std::int32_t>(count))
                 .value(static_cast<float>(width))
+                .value(static_cast<std::int32_t>(sweep))
                 .buffer(counters_dev)
                 .buffer(status_dev)
                 .buffer(slots.roots)
@@ -305,13 +310,14 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
             session.enqueue(kernel, count);
         };
         cl_kernel kernel = session.kernel(stage.kernel, options);
-        auto launch = [&](int colour) {
+        auto launch = [&](std::size_t sweep, int colour) {
             const std::size_t offset = grid.colour_offset(colour);
-            launch_cells(kernel, offset, grid.colour_offset(colour + 1) - offset, stage.arguments);
+            launch_cells(kernel, sweep, offset, grid.colour_offset(colour + 1) - offset,
+                         stage.arguments);
         };
         if (!stage.detect_kernel.empty() && detected.empty()) {
             const auto detect_start = Clock::now();
-            launch_cells(session.kernel(stage.detect_kernel, options), 0, cells,
+            launch_cells(session.kernel(stage.detect_kernel, options), 0, 0, cells,
                          stage.detect_arguments);
             const bool complete = status_dev.download(queue)[0] == 0;
             detection_seconds = seconds_since(detect_start);
@@ -350,7 +356,7 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
         for (std::size_t sweep = 0;; ++sweep) {
             const auto sweep_start = Clock::now();
             for (int colour = 0; colour < ColourGrid::kColours; ++colour) {
-                launch(colour);
+                launch(sweep, colour);
                 meter.update((static_cast<double>(sweep) + (colour + 1) / 9.0) /
                              (static_cast<double>(sweep) + 2.0));
             }
