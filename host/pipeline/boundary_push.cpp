@@ -8,12 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/parallel.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/stages.hpp"
+#include "neighbours/grid_index.hpp"
 #include "neighbours/neighbours.hpp"
 
 namespace lidar_refine {
@@ -23,6 +25,35 @@ namespace {
 // side undecided (the points of a half window lie 0.5 R inside on average, an interior point's
 // about 0).
 constexpr double kMinimumCentroidOffset = 0.15;
+
+// How far from a boundary point its square window of side `window` reaches (the corners).
+double window_reach(double window) { return std::sqrt(2.0) * window; }
+
+// Radius queries over every point: on a grid where the cloud's extent allows (the k-d tree's
+// answers bit for bit, and a tenth of its time to build on a 1M-point tile), by the tree
+// otherwise.
+class PointSearch {
+  public:
+    PointSearch(const std::vector<Eigen::Vector3d>& points, double max_radius) {
+        if (GridIndex::fits(points, max_radius)) {
+            grid_.emplace(points, max_radius);
+        } else {
+            tree_.emplace(points, SearchSpace::k3d);
+        }
+    }
+    void radius_search(const Eigen::Vector3d& query, double radius,
+                       std::vector<Neighbour>& out) const {
+        if (grid_) {
+            grid_->radius_search(query, radius, out);
+        } else {
+            tree_->radius_search(query, radius, out);
+        }
+    }
+
+  private:
+    std::optional<GridIndex> grid_;
+    std::optional<PointIndex> tree_;
+};
 
 // The boundary points in x-y (z ignored), to find another block's rim beside a point.
 struct BoundaryXy {
@@ -78,7 +109,7 @@ bool bracketed(const PointCloud& cloud, std::size_t b, const Eigen::Vector3d& ac
 Eigen::Vector3d outward_move(const PointCloud& cloud,
                              const std::vector<Eigen::Vector3d>& directions,
                              const BoundaryPushParams& params, std::size_t b,
-                             const PointIndex& index, const BoundaryXy& boundary_xy,
+                             const PointSearch& index, const BoundaryXy& boundary_xy,
                              std::vector<Neighbour>& found, std::vector<Neighbour>& beside) {
     const Eigen::Vector3d& n = cloud.normals[b];
     const Eigen::Vector3d along_raw = directions[b] - directions[b].dot(n) * n;
@@ -89,7 +120,7 @@ Eigen::Vector3d outward_move(const PointCloud& cloud,
     const std::int32_t block = cloud.roof_blocks[b];
     const double window = params.window;
     const double half = 0.5 * window;
-    index.radius_search(p, std::sqrt(2.0) * window, found);
+    index.radius_search(p, window_reach(window), found);
     // The roof's side: where the same-block points within the window's half width lie.
     double offset_sum = 0.0;
     std::size_t count = 0;
@@ -146,7 +177,7 @@ std::size_t push_boundary_outward(PointCloud& cloud, const std::vector<Eigen::Ve
     }
     if (params.fraction == 0.0 || cloud.empty()) return 0;
     if (std::none_of(cloud.labels.begin(), cloud.labels.end(), is_boundary)) return 0;
-    const PointIndex index(cloud.positions, SearchSpace::k3d);
+    const PointSearch index(cloud.positions, window_reach(params.window));
     const BoundaryXy boundary_xy = boundary_xy_index(cloud);
     std::vector<Eigen::Vector3d> moves(cloud.size(), Eigen::Vector3d::Zero());
     parallel_for_chunks(cloud.size(), [&](std::size_t begin, std::size_t end) {
