@@ -15,7 +15,6 @@ namespace {
 
 // A query reads this many cells on each side of its own: cells are max_radius / kReach wide.
 constexpr std::int64_t kReach = 2;
-static_assert(2 * kReach + 1 == 5, "GridIndex::kMaxSpans holds a query's rows");
 // Cells a little wider than max_radius / kReach: a neighbour within the radius then lies at most
 // kReach cells away even after the rounding of (x - min_x) / cell_size.
 constexpr double kCellWidening = 1.0 + 1e-9;
@@ -158,35 +157,38 @@ inline double GridIndex::distance_sq_to(const Eigen::Vector3d& query, std::uint3
     return distance_sq;
 }
 
-std::size_t GridIndex::query_spans(const Eigen::Vector3d& query, double radius, Span* spans) const {
+std::size_t GridIndex::query_spans(const Eigen::Vector3d& query, double radius,
+                                   std::vector<Span>& spans) const {
+    spans.clear();
     if (!(radius >= 0.0) || index_of_.empty()) return 0;
-    if (radius > cell_size_ * static_cast<double>(kReach)) {
-        throw InvalidParameter("neighbours: grid query radius " + std::to_string(radius) +
-                               " exceeds the grid's cells");
+    if (!std::isfinite(radius)) {
+        throw InvalidParameter("neighbours: grid query radius must be finite (got " +
+                               std::to_string(radius) + ")");
     }
-    // A query more than kReach cells beyond the points has no neighbours (and its cell number
-    // might not fit an integer).
+    // Up to max_radius a neighbour lies at most kReach cells away (the cells are a little wider
+    // than max_radius / kReach); a wider query reads as many cells as its radius spans, one
+    // more each side for the rounding. In double, clamped to the grid, so that neither a query
+    // far beyond the points nor a huge radius overflows an integer.
+    const double reach = radius <= cell_size_ * static_cast<double>(kReach)
+                             ? static_cast<double>(kReach)
+                             : std::floor(radius / cell_size_) + 2.0;
     const double fx = std::floor((query.x() - min_x_) / cell_size_);
     const double fy = std::floor((query.y() - min_y_) / cell_size_);
-    const auto reach = static_cast<double>(kReach);
-    if (!(fx >= -reach && fx <= static_cast<double>(columns_) + reach && fy >= -reach &&
-          fy <= static_cast<double>(rows_) + reach)) {
+    const double last_x = static_cast<double>(columns_ - 1);
+    const double last_y = static_cast<double>(rows_ - 1);
+    if (!(fx + reach >= 0.0 && fx - reach <= last_x && fy + reach >= 0.0 && fy - reach <= last_y)) {
         return 0;
     }
-    const auto qx = static_cast<std::int64_t>(fx);
-    const auto qy = static_cast<std::int64_t>(fy);
-    // Clamped to the grid so that a query beyond the points never reads another row.
-    const std::int64_t x0 = std::max<std::int64_t>(qx - kReach, 0);
-    const std::int64_t x1 = std::min<std::int64_t>(qx + kReach, columns_ - 1);
-    const std::int64_t y0 = std::max<std::int64_t>(qy - kReach, 0);
-    const std::int64_t y1 = std::min<std::int64_t>(qy + kReach, rows_ - 1);
-    if (x0 > x1 || y0 > y1) return 0;
-    for (std::int64_t y = y0; y <= y1; ++y) spans[y - y0] = row_span(y, x0, x1);
-    return static_cast<std::size_t>(y1 - y0 + 1);
+    const auto x0 = static_cast<std::int64_t>(std::max(fx - reach, 0.0));
+    const auto x1 = static_cast<std::int64_t>(std::min(fx + reach, last_x));
+    const auto y0 = static_cast<std::int64_t>(std::max(fy - reach, 0.0));
+    const auto y1 = static_cast<std::int64_t>(std::min(fy + reach, last_y));
+    for (std::int64_t y = y0; y <= y1; ++y) spans.push_back(row_span(y, x0, x1));
+    return spans.size();
 }
 
 bool GridIndex::nearest(const Eigen::Vector3d& query, double radius, Neighbour& out) const {
-    Span spans[kMaxSpans];
+    thread_local std::vector<Span> spans;
     const std::size_t rows = query_spans(query, radius, spans);
     bool found = false;
     double best_sq = radius * radius;
@@ -208,7 +210,7 @@ bool GridIndex::nearest(const Eigen::Vector3d& query, double radius, Neighbour& 
 void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
                               std::vector<Neighbour>& out) const {
     out.clear();
-    Span spans[kMaxSpans];
+    thread_local std::vector<Span> spans;
     const std::size_t rows = query_spans(query, radius, spans);
     if (rows == 0) return;
     const double radius_sq = radius * radius;

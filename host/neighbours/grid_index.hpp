@@ -28,24 +28,26 @@ class GridIndex {
 
     std::size_t size() const { return index_of_.size(); }
 
-    /// The points within 3D distance `radius` (inclusive, <= max_radius) of `query`, sorted by
-    /// (distance, index): the same answer as PointIndex::radius_search, bit for bit (the squared
-    /// distance is summed over x, y, z in that order, as nanoflann does).
+    /// The points within 3D distance `radius` (inclusive) of `query`, sorted by (distance,
+    /// index): the same answer as PointIndex::radius_search, bit for bit (the squared distance
+    /// is summed over x, y, z in that order, as nanoflann does). Up to max_radius a query reads
+    /// the 5 x 5 cells around it; a wider one (the rare sparse point) reads as many as it spans.
+    /// Throws InvalidParameter for an infinite radius.
     void radius_search(const Eigen::Vector3d& query, double radius,
                        std::vector<Neighbour>& out) const;
 
-    /// The nearest point within 3D distance `radius` (inclusive, <= max_radius) of `query` by
+    /// The nearest point within 3D distance `radius` (inclusive) of `query` by
     /// (distance, index): the first of radius_search's answer, and PointIndex::knn_search's
     /// with k = 1 when that lies within `radius`. False when no point does.
     bool nearest(const Eigen::Vector3d& query, double radius, Neighbour& out) const;
 
   private:
     using Span = std::pair<std::uint32_t, std::uint32_t>;
-    static constexpr std::size_t kMaxSpans = 5;  // rows a query reads: 2 kReach + 1
 
     // The rows of sorted points a query of `radius` at `query` reads, into `spans`; returns how
     // many (0: none, the query lies beyond the points).
-    std::size_t query_spans(const Eigen::Vector3d& query, double radius, Span* spans) const;
+    std::size_t query_spans(const Eigen::Vector3d& query, double radius,
+                            std::vector<Span>& spans) const;
 
     // The sorted points [begin, end) of the cells x0..x1 of grid row y: consecutive cells of a
     // row are consecutive in the sorted order.

@@ -12,6 +12,10 @@ namespace {
 // The pipeline derives at most four radii (boundary, both smoothings, normals).
 constexpr std::size_t kMaxDistinctRadii = 8;
 
+// How far (in outer radii) the grid looks for a sparse point's k nearest before the k-d tree is
+// built for it: a point that far from k others is an outlier, and rare.
+constexpr double kSparseReach = 16.0;
+
 }  // namespace
 
 SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& positions,
@@ -23,6 +27,7 @@ SharedNeighbourLists::SharedNeighbourLists(const std::vector<Eigen::Vector3d>& p
     const std::size_t minimum = radii.boundary_minimum;
     // The same outer radius as radius_lists_with_minimum, widened to every derived radius.
     const double outer = std::max(keep, minimum > 0 ? radii.boundary_max_radius : keep);
+    outer_ = outer;
     if (search == RowSearch::kGrid && outer > 0.0 && GridIndex::fits(positions, outer)) {
         grid_ = std::make_unique<GridIndex>(positions, outer);
     }
@@ -126,9 +131,34 @@ NeighbourLists SharedNeighbourLists::radius_or_knn_lists(double radius, std::siz
             row.insert(row.end(), first, first + k);
             return;
         }
-        // The row is too short (a sparse point): query as radius_or_knn_lists does.
-        append_radius_or_knn_row(tree(), positions_[i], i, radius, k, row);
+        append_sparse_row(i, radius, k, row);
     });
+}
+
+void SharedNeighbourLists::append_sparse_row(std::size_t i, double radius, std::size_t k,
+                                             std::vector<std::int32_t>& row) const {
+    // The answer of append_radius_or_knn_row: the points within `radius` when they are at least
+    // k + 1 with the point itself, else the k + 1 nearest, less the point. A wider grid query
+    // holding k + 1 points has both as prefixes of its (distance, index) order.
+    if (grid_) {
+        thread_local std::vector<Neighbour> found;
+        const double radius_sq = radius * radius;
+        for (double reach = 2.0 * outer_; reach <= kSparseReach * outer_; reach *= 2.0) {
+            grid_->radius_search(positions_[i], std::max(reach, radius), found);
+            if (found.size() < k + 1) continue;
+            std::size_t within = 0;
+            while (within < found.size() && found[within].distance_sq <= radius_sq) ++within;
+            const std::size_t take = within >= k + 1 ? within : k + 1;
+            for (std::size_t m = 0, kept = 0; m < take; ++m) {
+                if (found[m].index == i) continue;
+                if (within < k + 1 && kept == k) break;
+                row.push_back(static_cast<std::int32_t>(found[m].index));
+                ++kept;
+            }
+            return;
+        }
+    }
+    append_radius_or_knn_row(tree(), positions_[i], i, radius, k, row);
 }
 
 NeighbourLists SharedNeighbourLists::release_boundary_candidates() {

@@ -29,7 +29,8 @@ struct SharedListRadii {
 /// (the oracle's own lists), the OpenCL engine takes the grid (docs/performance.md).
 enum class RowSearch {
     kTree,  ///< PointIndex (nanoflann k-d tree)
-    kGrid,  ///< GridIndex (cell lists); the k-d tree only for rows that need a k-nearest query
+    kGrid,  ///< GridIndex (cell lists); the k-d tree only for a k-nearest query the grid's
+            ///< widened queries do not answer (points over 16 outer radii from k others)
 };
 
 class SharedNeighbourLists {
@@ -54,9 +55,14 @@ class SharedNeighbourLists {
     const std::vector<std::int32_t>& within(double radius) const;
     // The k-d tree, built on first use when the rows come from the grid (from any thread).
     const PointIndex& tree() const;
+    // Row i of radius_or_knn_lists for a point whose shared row is too short (fewer than k
+    // others within the outer radius): on the grid at growing radii, the tree beyond.
+    void append_sparse_row(std::size_t i, double radius, std::size_t k,
+                           std::vector<std::int32_t>& row) const;
 
     const std::vector<Eigen::Vector3d>& positions_;
     std::unique_ptr<GridIndex> grid_;
+    double outer_ = 0.0;  // the rows' query radius
     mutable std::unique_ptr<PointIndex> tree_;
     mutable std::once_flag tree_once_;
     SharedListRadii radii_;

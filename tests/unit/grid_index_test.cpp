@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -87,6 +88,28 @@ TEST(GridIndex, QueriesAwayFromThePointsAreAnsweredToo) {
     }
 }
 
+TEST(GridIndex, QueriesWiderThanTheGridsRadiusEqualTheTree) {
+    // The rare sparse point asks beyond max_radius: the grid reads more cells, and still gives
+    // the tree's answer, up to radii that cover the whole cloud.
+    for (const Cloud& c : clouds()) {
+        const GridIndex grid(c.points, c.radius);
+        const PointIndex tree(c.points, SearchSpace::k3d);
+        std::vector<Neighbour> got, want;
+        for (std::size_t i = 0; i < c.points.size(); i += 97) {
+            for (const double r : {1.01 * c.radius, 3.0 * c.radius, 7.5 * c.radius, 1e5}) {
+                grid.radius_search(c.points[i], r, got);
+                tree.radius_search(c.points[i], r, want);
+                expect_same_neighbours(got, want, c.name + ", point " + std::to_string(i));
+            }
+        }
+        const Eigen::Vector3d far = c.points[0] + Eigen::Vector3d(3e4, -2e4, 5.0);
+        grid.radius_search(far, 1e3, got);
+        EXPECT_TRUE(got.empty()) << c.name;
+        grid.radius_search(far, 1e6, got);
+        EXPECT_EQ(got.size(), c.points.size()) << c.name;
+    }
+}
+
 TEST(GridIndex, NearestEqualsTheTreesNearestWithinTheRadius) {
     // Queries off the points (half a spacing away, and the points themselves, where duplicates
     // tie): the grid's nearest is the tree's first of k = 1 whenever that lies within the
@@ -130,7 +153,8 @@ TEST(GridIndex, RejectsWhatItCannotAnswer) {
     EXPECT_THROW(GridIndex(points, std::nan("")), InvalidParameter);
     const GridIndex grid(points, 1.0);
     std::vector<Neighbour> out;
-    EXPECT_THROW(grid.radius_search(points[0], 2.0, out), InvalidParameter);
+    EXPECT_THROW(grid.radius_search(points[0], std::numeric_limits<double>::infinity(), out),
+                 InvalidParameter);
     points.push_back({std::nan(""), 0, 0});
     EXPECT_THROW(GridIndex(points, 1.0), InputError);
     // An extent of 1e300 cells does not fit the keys: the caller takes the tree instead.
