@@ -365,7 +365,11 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                               static_cast<std::size_t>(status[1] - inserted_before),
                               seconds_since(sweep_start)});
             overflow = status[0];
-            if (overflow != 0 || status[1] == inserted_before) break;
+            // A run that only found full cells goes on to the end, void: what the later
+            // generations insert (and where it overflows) shows only then, so the one rerun can
+            // give room to every cell at once. Any other overflow stopped a work-item: no use
+            // going on.
+            if ((overflow & ~kOverflowCapacity) != 0 || status[1] == inserted_before) break;
             inserted_before = status[1];
         }
         if (overflow != 0) {
