@@ -1,11 +1,11 @@
 // The colour passes of the engine's up-sampling (docs/decisions.md, "Engine up-sampling: colour
 // passes"). A sweep runs the 9 colours in order and visits one generation: the points waiting
-// when it starts, while what they insert waits for the next sweep, as the reference's queue visits
-// every point it holds before what they add; sweeps repeat until one inserts nothing. A run that
-// overflows its
-// room (a cell's slots, the private arrays, the grid's extent) is run again from the start with
-// more, so what comes out never depends on the room. The inserted points are appended in slot order
-// (by cell, then as each cell received them), with the attributes of their nearest original point.
+// when it starts, while what they insert waits for the next sweep, as the reference's queue
+// visits every point it holds before what they add; sweeps repeat until one inserts nothing. A
+// run that overflows its room (a cell's slots, the private arrays, the grid's extent) is run
+// again from the start with more, so what comes out never depends on the room. The inserted
+// points are appended in slot order (by cell, then as each cell received them), with the
+// attributes of their nearest original point.
 
 #include "opencl/colour_passes.hpp"
 
