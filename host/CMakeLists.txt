@@ -7,7 +7,7 @@ set(core_sources
     core/point_cloud.cpp core/validation.cpp)
 set(neighbours_sources
     neighbours/csr_builder.cpp neighbours/grid_index.cpp neighbours/insertable_grid.cpp
-    neighbours/neighbours.cpp
+    neighbours/neighbours.cpp neighbours/point_search.cpp
     neighbours/shared_lists.cpp
     neighbours/stage_lists.cpp)
 set(pipeline_sources

@@ -14,17 +14,14 @@
 #include <cmath>
 #include <functional>
 #include <map>
-#include <memory>
-#include <mutex>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/parallel.hpp"
 #include "core/timing.hpp"
 #include "lidar_refine/error.hpp"
-#include "neighbours/grid_index.hpp"
 #include "neighbours/neighbours.hpp"
+#include "neighbours/point_search.hpp"
 #include "opencl/colour_grid.hpp"
 #include "pipeline/progress_meter.hpp"
 
@@ -149,15 +146,9 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
     const std::vector<Eigen::Vector3d> original_positions(
         cloud.positions.begin(),
         cloud.positions.begin() + static_cast<std::ptrdiff_t>(cloud.original_count));
-    std::optional<GridIndex> near_grid;
-    if (GridIndex::fits(original_positions, stage.nearest_reach)) {
-        near_grid.emplace(original_positions, stage.nearest_reach);
-    }
-    std::once_flag tree_once;
-    std::unique_ptr<PointIndex> tree;
+    const PointSearch originals(original_positions, stage.nearest_reach);
     std::vector<std::size_t> nearest(slots.size());
     parallel_for_chunks(slots.size(), [&](std::size_t begin, std::size_t end) {
-        std::vector<Neighbour> found;
         for (std::size_t k = begin; k < end; ++k) {
             point_normals[k].normalize();
             if (stage.lines) {
@@ -167,15 +158,7 @@ PassCounts append_inserted(cl_command_queue queue, PointCloud& cloud,
                     point_directions[k].setZero();
                 }
             }
-            Neighbour closest{0, 0.0};
-            if (!near_grid || !near_grid->nearest(points[k], stage.nearest_reach, closest)) {
-                std::call_once(tree_once, [&] {
-                    tree = std::make_unique<PointIndex>(original_positions, SearchSpace::k3d);
-                });
-                tree->knn_search(points[k], 1, found);
-                closest = found.front();
-            }
-            nearest[k] = closest.index;
+            nearest[k] = originals.nearest(points[k]).index;
         }
     });
     for (std::size_t k = 0; k < slots.size(); ++k) {

@@ -8,15 +8,14 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <vector>
 
 #include "core/parallel.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/stages.hpp"
-#include "neighbours/grid_index.hpp"
 #include "neighbours/neighbours.hpp"
+#include "neighbours/point_search.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -28,32 +27,6 @@ constexpr double kMinimumCentroidOffset = 0.15;
 
 // How far from a boundary point its square window of side `window` reaches (the corners).
 double window_reach(double window) { return std::sqrt(2.0) * window; }
-
-// Radius queries over every point: on a grid where the cloud's extent allows (the k-d tree's
-// answers bit for bit, and a tenth of its time to build on a 1M-point tile), by the tree
-// otherwise.
-class PointSearch {
-  public:
-    PointSearch(const std::vector<Eigen::Vector3d>& points, double max_radius) {
-        if (GridIndex::fits(points, max_radius)) {
-            grid_.emplace(points, max_radius);
-        } else {
-            tree_.emplace(points, SearchSpace::k3d);
-        }
-    }
-    void radius_search(const Eigen::Vector3d& query, double radius,
-                       std::vector<Neighbour>& out) const {
-        if (grid_) {
-            grid_->radius_search(query, radius, out);
-        } else {
-            tree_->radius_search(query, radius, out);
-        }
-    }
-
-  private:
-    std::optional<GridIndex> grid_;
-    std::optional<PointIndex> tree_;
-};
 
 // The boundary points in x-y (z ignored), to find another block's rim beside a point.
 struct BoundaryXy {
