@@ -371,8 +371,11 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                 limits.tried *= 2;
             }
             // A full cell gets 4 times the insertions it refused and 32 slots more, its
-            // neighbours as many as it refused: insertions crowd near features, and what a void run
-            // refused is a lower bound of what a complete one inserts.
+            // neighbours twice that many and 16 more: insertions crowd near features, what a void
+            // run refused is a lower bound of what a complete one inserts, and the chains a full
+            // cell cut would have run on into its neighbours (given only what it refused, a
+            // neighbour filled up in the rerun instead: a third run, at gamma_max 2.5 gamma on the
+            // 1M tile).
             if (overflow & kOverflowCapacity) {
                 const std::vector<cl_int> refused = full_dev.download(queue);
                 for (std::size_t c = 0; c < cells; ++c) {
@@ -382,7 +385,7 @@ PassCounts run_colour_passes(Session& session, PointCloud& cloud,
                         for (int dx = -1; dx <= 1; ++dx) {
                             const bool own = dx == 0 && dy == 0;
                             limits.room.grown[{place.first + dx, place.second + dy}] +=
-                                own ? 4 * refused[c] + 32 : refused[c];
+                                own ? 4 * refused[c] + 32 : 2 * refused[c] + 16;
                         }
                     }
                 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -113,6 +114,53 @@ TEST(BoundaryPushTest, ScanLineBoundariesMoveTowardTheTrueOutline) {
         const OutlineScores scores = outline_scores(name, degrees, 2);
         EXPECT_LE(scores.smoothed, 0.7 * scores.input);
         EXPECT_LE(scores.refined, 0.6 * scores.input);
+    }
+}
+
+struct HeightScores {
+    double boundary_input = 0.0, boundary_smoothed = 0.0;
+    double interior_input = 0.0, interior_smoothed = 0.0;
+};
+
+// Mean distance to the true roof surface of the original points whose input lies within 2 s
+// (x-y) of a crease or a step, boundary and interior apart, at their input and smoothed
+// positions, pooled over seeds 1-3 (a scene holds only 6-130 such boundary points per seed).
+HeightScores height_near_features(const std::string& name) {
+    double sums[4] = {0.0, 0.0, 0.0, 0.0};
+    std::size_t counts[2] = {0, 0};
+    const auto backend = make_reference_backend();
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const SyntheticScene scene = make_scene(name, aerial_scan_options(seed));
+        PointCloud smoothed = scene.cloud;
+        refine_point_cloud(smoothed, RefineParams{}, *backend, RefineSteps::smoothing_only());
+        for (std::size_t i = 0; i < smoothed.original_count; ++i) {
+            const Eigen::Vector3d input = scene.cloud.world(i);
+            if (!(scene.truth->distance_to_feature(input) <= 2.0 * scene.nominal_spacing)) continue;
+            const int kind = is_boundary(smoothed.labels[i]) ? 0 : 1;
+            sums[2 * kind] += scene.truth->distance_to_surface(input);
+            sums[2 * kind + 1] += scene.truth->distance_to_surface(smoothed.world(i));
+            ++counts[kind];
+        }
+    }
+    EXPECT_GT(counts[0], 15u);
+    EXPECT_GT(counts[1], 15u);
+    const double b = static_cast<double>(std::max<std::size_t>(counts[0], 1));
+    const double n = static_cast<double>(std::max<std::size_t>(counts[1], 1));
+    return {sums[0] / b, sums[1] / b, sums[2] / n, sums[3] / n};
+}
+
+// Ridges and steps are not flattened: where the boundary meets a crease (gable ends, hip
+// corners) or runs along a step, the smoothing step (the outline push included, which moves
+// points on their tangent planes) leaves the boundary points no farther from the true roof than
+// the scan put them, and the interior points there much nearer. Measured (mm, input ->
+// smoothed): boundary gable 41.0 -> 32.7, hip 45.7 -> 42.8, l-shape 43.3 -> 25.6, two-blocks
+// 41.8 -> 29.3; interior 38.8 -> 21.5, 39.9 -> 22.4, 43.1 -> 11.4, 41.3 -> 17.7.
+TEST(BoundaryPushTest, PointsAtRidgesAndStepsKeepToTheTrueRoof) {
+    for (const std::string name : {"gable", "hip", "l-shape", "two-blocks"}) {
+        SCOPED_TRACE(name);
+        const HeightScores scores = height_near_features(name);
+        EXPECT_LE(scores.boundary_smoothed, scores.boundary_input);
+        EXPECT_LE(scores.interior_smoothed, 0.7 * scores.interior_input);
     }
 }
 
