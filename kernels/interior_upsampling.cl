@@ -11,12 +11,14 @@
  * inserted by every pass so far. */
 __kernel void interior_upsampling(LR_COLOUR_PASS_ARGUMENTS, float radius, float radius_max,
                                   float theta_c, float theta_min, float min_separation,
+                                  float separation_height, float projector_radius,
                                   float inv_sigma_f_sq, float inv_g_scale, int cap) {
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
     const Rule rule = make_surface_rule(radius, radius_max, theta_c, theta_min, min_separation,
-                                        inv_sigma_f_sq, inv_g_scale, cap);
+                                        separation_height, projector_radius, inv_sigma_f_sq,
+                                        inv_g_scale, cap);
     int4 counts = (int4)(0);
     /* What lands in the cell from here on waits for the next sweep (take_visit). */
     const int end = g.start[g.cell] + g.count[g.cell];

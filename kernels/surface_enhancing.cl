@@ -16,7 +16,7 @@ __kernel void surface_enhancing(LR_COLOUR_PASS_ARGUMENTS, float detect_radius, f
     LR_COLOUR_PASS_GRID(g, k);
     const Detector det = make_detector(detect_radius, model_radius, flatness, cos_sigma_g, theta_c);
     const Rule rule = make_surface_rule(radius, model_radius, theta_c, theta_min, min_separation,
-                                        inv_sigma_f_sq, inv_g_scale, cap);
+                                        0.0f, model_radius, inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     int inserted[LR_MAX_INSERTED];
     SurfaceModel model;

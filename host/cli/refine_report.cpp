@@ -40,6 +40,7 @@ void write_params(JsonWriter& json, const RefineParams& p) {
         .field("theta_min_deg", p.upsampling.theta_min_deg)
         .field("max_insertions_per_point", p.upsampling.max_insertions_per_point)
         .field("min_separation", p.upsampling.min_separation)
+        .field("separation_height", p.upsampling.separation_height)
         .field("enhance_min_separation", p.enhance.min_separation);
     json.end_object();
 }

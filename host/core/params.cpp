@@ -146,6 +146,9 @@ void UpsamplingParams::validate() const {
     if (!std::isfinite(min_separation) || min_separation < 0.0 || min_separation >= 1.0) {
         reject("upsampling.min_separation", min_separation, "[0, 1)");
     }
+    if (!std::isfinite(separation_height) || separation_height < 0.0 || separation_height > 10.0) {
+        reject("upsampling.separation_height", separation_height, "[0, 10]");
+    }
 }
 
 void FeatureEnhanceParams::validate() const {
@@ -198,7 +201,7 @@ RefineParams RefineParams::resolve(double s) const {
     out.interior_follow.radius = or_default(interior_follow.radius, r);
     out.boundary_push.window = or_default(boundary_push.window, 2.0 * r);
     out.upsampling.gamma = or_default(upsampling.gamma, s);
-    out.upsampling.gamma_max = or_default(upsampling.gamma_max, 2.0 * out.upsampling.gamma);
+    out.upsampling.gamma_max = or_default(upsampling.gamma_max, kDefaultReachInGamma * out.upsampling.gamma);
     out.enhance.gamma_enhance = or_default(enhance.gamma_enhance, out.upsampling.gamma / 2.0);
 
     check_resolved_length("normals.radius", out.normals.radius);

@@ -176,4 +176,25 @@ bool InsertableGrid::any_within(const Eigen::Vector3d& query, double radius) con
     });
 }
 
+bool InsertableGrid::any_within_cylinder(const Eigen::Vector3d& query, const Eigen::Vector3d& axis,
+                                         double radius, double half_height) const {
+    if (!(radius >= 0.0) || !(half_height >= 0.0)) return false;
+    const double radius_sq = radius * radius;
+    const double *xs = x_.data(), *ys = y_.data(), *zs = z_.data();
+    // Every point of the cylinder lies within the half-diagonal of its axial section.
+    const double reach = std::sqrt(radius_sq + half_height * half_height);
+    return visit_cells(query, reach, [&](const std::vector<std::uint32_t>& slots) {
+        for (const std::uint32_t slot : slots) {
+            const Eigen::Vector3d offset(xs[slot] - query.x(), ys[slot] - query.y(),
+                                         zs[slot] - query.z());
+            const double along = offset.dot(axis);
+            if (std::abs(along) <= half_height &&
+                offset.squaredNorm() - along * along <= radius_sq) {
+                return true;
+            }
+        }
+        return false;
+    });
+}
+
 }  // namespace lidar_refine

@@ -40,6 +40,11 @@ class InsertableGrid {
     /// Whether any point lies within 3D distance `radius` (inclusive) of `query`.
     bool any_within(const Eigen::Vector3d& query, double radius) const;
 
+    /// Whether any point lies in the cylinder around `query` along the unit vector `axis`:
+    /// within `radius` of the axis and within `half_height` along it (both inclusive).
+    bool any_within_cylinder(const Eigen::Vector3d& query, const Eigen::Vector3d& axis,
+                             double radius, double half_height) const;
+
   private:
     using CellKey = std::uint64_t;
 

@@ -35,6 +35,9 @@ namespace lidar_refine {
 struct GapFillRule {
     double radius = 0.0;      ///< gamma (gamma_e when enhancing): the gap detector's radius
     double radius_max = 0.0;  ///< end points are searched in (radius, radius_max]
+    /// The bilateral projector's neighbourhood around a base point, metres (D9: sigma_f is half
+    /// of it); 0 = radius_max. Surface passes only.
+    double projector_radius = 0.0;
     double theta_c = 0.0;     ///< a gap is open when larger than this
     double theta_min = 0.0;   ///< an end point keeps this angle from both gap edges (3.1)
     double sigma_g = 0.0;     ///< the projector's influence angle
@@ -42,10 +45,17 @@ struct GapFillRule {
     /// A point nearer than this (metres) to any point is not inserted; 0 = no check. Surface
     /// passes only: the line passes keep half their radius.
     double min_separation = 0.0;
+    /// > 0: min_separation is measured across the visited point's normal, and a point counts
+    /// only within this (metres) along it: a cylinder, so that inserted points cannot stack
+    /// into layers inside a noisy slab (docs/decisions.md, "End-point reach"). 0: a sphere.
+    double separation_height = 0.0;
     PointLabel label = PointLabel::kInsertedInterior;  ///< label of the inserted points
     /// The pass's progress as it goes (progress_meter.hpp); empty = none. Never changes what is
     /// inserted.
     PassProgress progress;
+
+    /// The projector's radius in effect: projector_radius, or radius_max when that is 0.
+    double projector_reach() const { return projector_radius > 0.0 ? projector_radius : radius_max; }
 };
 
 /// What one gap-filling pass did.

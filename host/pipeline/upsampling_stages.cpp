@@ -1,6 +1,9 @@
 // The public up-sampling functions (algorithm.md section 3): validate once, turn the parameters
 // into the backend's gap-filling rules (radians, derived radii), time the pass and report it.
 
+#include <algorithm>
+
+#include "core/constants.hpp"
 #include "core/timing.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
@@ -90,6 +93,11 @@ UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& pa
     if (!cloud.empty()) {
         auto rule = make_rule(params, params.gamma, PointLabel::kInsertedInterior);
         rule.min_separation = params.min_separation * params.gamma;
+        rule.projector_radius = std::min(params.gamma_max, kDefaultReachInGamma * params.gamma);
+        if (params.separation_height > 0.0) {
+            rule.separation_height =
+                std::max(params.separation_height, params.min_separation) * params.gamma;
+        }
         rule.progress = pass_progress(progress, "interior_upsampling");
         counts = passes_of(backend).upsample_interior(cloud, rule);
     }
@@ -132,6 +140,9 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
     report.boundary.name = "boundary_enhancing";
     if (enhance.enabled && !cloud.empty()) {
         auto rule = make_rule(params, enhance.gamma_enhance, PointLabel::kInsertedFeature);
+        // Enhancing fills at gamma_e near features, where gaps are short: a reach widened to
+        // bridge holes would only make its models and shells dearer.
+        rule.radius_max = std::min(params.gamma_max, kDefaultReachInGamma * params.gamma);
         rule.min_separation = enhance.min_separation * enhance.gamma_enhance;
         rule.progress = pass_progress(progress, "feature_enhancing");
         const FeatureCounts counts = passes_of(backend).enhance_features(

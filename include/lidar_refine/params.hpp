@@ -226,6 +226,14 @@ struct UpsamplingParams {
     /// [0, 1). Larger values insert fewer points; above 1/sqrt(2) a lattice of spacing
     /// sqrt(2) gamma is filled at its cell centres instead of its edge midpoints.
     double min_separation = 0.7;
+    /// How far along the visited point's normal the separation test looks, as a fraction of
+    /// gamma: a point blocks an insertion when it lies within min_separation gamma across that
+    /// normal and within this along it (a cylinder, never shorter than min_separation, so it
+    /// holds the sphere and no two points come nearer than min_separation gamma). Without it
+    /// (0: the sphere of radius min_separation gamma) inserted points stack into layers inside
+    /// a noisy slab once end points lie far enough apart (docs/decisions.md, "End-point
+    /// reach"). Dimensionless, default 0. Valid: [0, 10].
+    double separation_height = 0.0;
 
     void validate() const;
 };

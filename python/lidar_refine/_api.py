@@ -87,7 +87,7 @@ def refine(
         beta, height_tolerance (m), theta_c_deg, sigma_g_deg, normal_k, normal_iterations,
         position_iterations, boundary_direction_iterations, boundary_position_iterations,
         boundary_push, gamma (m), gamma_max (m), gamma_enhance (m), theta_min_deg, max_insertions,
-        min_separation, enhance_min_separation; force=True accepts a spacing more than 100x
+        min_separation, separation_height, enhance_min_separation; force=True accepts a spacing more than 100x
         from the estimate. Defaults as `lidar-refine refine --help`.
 
     The GIL is released while the library works. Raises ParameterError, InputError or

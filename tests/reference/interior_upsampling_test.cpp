@@ -9,6 +9,7 @@
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/refine.hpp"
 #include "neighbours/neighbours.hpp"
+#include "support/backend_params.hpp"
 #include "support/reference_fixtures.hpp"
 #include "support/upsampling_fixtures.hpp"
 #include "synth/synth.hpp"
@@ -199,6 +200,54 @@ TEST(UpsampleInterior, RejectsUnresolvedAndBadParameters) {
     cloud.labels.clear();
     EXPECT_THROW(upsample_interior(cloud, params, *make_reference_backend()), InputError);
 }
+
+class WideReachTest : public testing::BackendTest {};
+
+struct InsertedHeights {
+    std::size_t inserted = 0;
+    double mean_offset = 0.0;  ///< mean |z - 10| of the inserted points, metres
+};
+
+// A flat roof at z = 10 m in scan lines (25 points/m^2, s = 0.2 m) with noise 0.5 s: a slab
+// about 2 gamma thick. Smoothing and up-sampling at the given reach and separation height.
+InsertedHeights noisy_plane_insertions(Backend& backend, double reach_in_gamma, double height) {
+    SceneOptions options;
+    options.density = 25.0;
+    options.sampling = Sampling::kScanlines;
+    options.noise_sigma = 0.1;
+    PointCloud cloud = make_scene("plane", options).cloud;
+    RefineParams params;
+    params.spacing.spacing = 0.2;
+    params.upsampling.gamma_max = reach_in_gamma * 0.2;
+    params.upsampling.separation_height = height;
+    refine_point_cloud(cloud, params, backend, smooth_and_upsample());
+    InsertedHeights out;
+    for (std::size_t i = cloud.original_count; i < cloud.size(); ++i) {
+        out.mean_offset += std::abs(cloud.world(i).z() - 10.0);
+        ++out.inserted;
+    }
+    if (out.inserted > 0) out.mean_offset /= static_cast<double>(out.inserted);
+    return out;
+}
+
+// A reach of 3 gamma bridges end points across the noisy slab; with a spherical separation
+// test the inserted points then stack into layers (reference: 8,184 inserted at a mean 93 mm
+// off the roof, against 4,573 at 24 mm with the default reach). Measured across the normal
+// with a cylinder one gamma high each way, they keep to the roof as at the default reach
+// (5,141 at 24 mm).
+TEST_P(WideReachTest, ACylinderSeparationKeepsAWideReachOnANoisyRoof) {
+    const InsertedHeights standard = noisy_plane_insertions(backend(), 2.0, 0.0);
+    const InsertedHeights sphere = noisy_plane_insertions(backend(), 3.0, 0.0);
+    const InsertedHeights cylinder = noisy_plane_insertions(backend(), 3.0, 1.0);
+    ASSERT_GT(standard.inserted, 3000u);
+    EXPECT_GT(sphere.mean_offset, 2.5 * standard.mean_offset);
+    EXPECT_LE(cylinder.mean_offset, 1.15 * standard.mean_offset);
+    EXPECT_LE(static_cast<double>(cylinder.inserted),
+              1.25 * static_cast<double>(standard.inserted));
+    EXPECT_GE(cylinder.inserted, standard.inserted);
+}
+
+INSTANTIATE_BACKEND_TESTS(WideReachTest);
 
 }  // namespace
 }  // namespace lidar_refine

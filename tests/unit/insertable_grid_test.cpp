@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "lidar_refine/error.hpp"
 #include "neighbours/neighbours.hpp"
@@ -114,6 +116,41 @@ TEST(InsertableGrid, RefusesNonFinitePointsAndRadii) {
     EXPECT_THROW(InsertableGrid(good, {}, 0.0), InvalidParameter);
     InsertableGrid grid(good, {}, 1.0);
     EXPECT_THROW(grid.insert({0, std::numeric_limits<double>::infinity(), 0}, 1), InputError);
+}
+
+// The cylinder query against every point tested by hand: tilted axes, points on the rim and on
+// the caps, heights above and below the radius; then known answers on one axis.
+TEST(InsertableGrid, CylinderQueriesMatchABruteForceTest) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> coordinate(0.0, 6.0), unit(-1.0, 1.0);
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 0; i < 600; ++i) {
+        points.emplace_back(coordinate(rng), coordinate(rng), 0.3 * unit(rng));
+    }
+    InsertableGrid grid(points, {}, 0.5);
+    for (int q = 0; q < 300; ++q) {
+        const Eigen::Vector3d centre(coordinate(rng), coordinate(rng), 0.3 * unit(rng));
+        const Eigen::Vector3d axis =
+            Eigen::Vector3d(0.4 * unit(rng), 0.4 * unit(rng), 1.0).normalized();
+        for (const auto& [radius, height] : {std::pair{0.3, 0.5}, {0.5, 0.2}, {0.2, 1.5}}) {
+            bool want = false;
+            for (const Eigen::Vector3d& p : points) {
+                const Eigen::Vector3d d = p - centre;
+                const double along = d.dot(axis);
+                want = want || (std::abs(along) <= height &&
+                                d.squaredNorm() - along * along <= radius * radius);
+            }
+            EXPECT_EQ(grid.any_within_cylinder(centre, axis, radius, height), want)
+                << "query " << q << ", radius " << radius << ", height " << height;
+        }
+    }
+    InsertableGrid one({{0.0, 0.0, 0.9}}, {}, 0.5);
+    const Eigen::Vector3d up(0.0, 0.0, 1.0);
+    EXPECT_TRUE(one.any_within_cylinder({0.0, 0.0, 0.0}, up, 0.1, 1.0));   // far above, on axis
+    EXPECT_FALSE(one.any_within({0.0, 0.0, 0.0}, 0.5));                    // the sphere misses
+    EXPECT_FALSE(one.any_within_cylinder({0.0, 0.0, 0.0}, up, 0.1, 0.8));  // past the cap
+    EXPECT_FALSE(one.any_within_cylinder({0.2, 0.0, 0.0}, up, 0.1, 1.0));  // off the axis
+    EXPECT_FALSE(one.any_within_cylinder({0.0, 0.0, 0.0}, up, -1.0, 1.0));
 }
 
 }  // namespace

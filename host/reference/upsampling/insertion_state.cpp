@@ -49,6 +49,13 @@ bool InsertionState::has_point_within(const Eigen::Vector3d& centre, double radi
     return all_.any_within(centre, radius);
 }
 
+bool InsertionState::has_point_in_cylinder(const Eigen::Vector3d& centre,
+                                           const Eigen::Vector3d& axis, double radius,
+                                           double half_height) const {
+    if (!(radius > 0.0)) return false;
+    return all_.any_within_cylinder(centre, axis, radius, half_height);
+}
+
 void InsertionState::boundary_neighbours(const Eigen::Vector3d& centre, double radius,
                                          std::int32_t block, std::vector<Neighbour>& out) const {
     boundary_.radius_search(centre, radius, out);

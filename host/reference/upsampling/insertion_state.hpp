@@ -35,6 +35,11 @@ class InsertionState {
     /// Whether any point lies within 3D distance `radius` of `centre`; false for radius <= 0.
     bool has_point_within(const Eigen::Vector3d& centre, double radius) const;
 
+    /// Whether any point lies within `radius` of the line through `centre` along the unit
+    /// vector `axis` and within `half_height` of `centre` along it; false for radius <= 0.
+    bool has_point_in_cylinder(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                               double radius, double half_height) const;
+
     /// The boundary points of roof block `block` within 3D distance `radius` of `centre`,
     /// sorted by (distance, index); indices are cloud indices.
     void boundary_neighbours(const Eigen::Vector3d& centre, double radius, std::int32_t block,

@@ -25,8 +25,8 @@ SurfaceGapFiller::SurfaceGapFiller(InsertionState& state, const GapFillRule& par
     : state_(state),
       params_(params),
       placement_(std::move(placement)),
-      projector_(state,
-                 ProjectorParams{params.radius_max, params.radius_max / 2.0, params.sigma_g}) {}
+      projector_(state, ProjectorParams{params.projector_reach(), params.projector_reach() / 2.0,
+                                        params.sigma_g}) {}
 
 void SurfaceGapFiller::fill(std::size_t p, PassCounts& counts) {
     // Copies: insertions may move the cloud's storage.
@@ -71,6 +71,14 @@ void SurfaceGapFiller::fill(std::size_t p, PassCounts& counts) {
     if (inserted >= params_.cap) ++counts.capped;
 }
 
+bool SurfaceGapFiller::crowded(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const {
+    if (params_.separation_height > 0.0) {
+        return state_.has_point_in_cylinder(point, normal, params_.min_separation,
+                                            params_.separation_height);
+    }
+    return state_.has_point_within(point, params_.min_separation);
+}
+
 // Scans the shell by increasing distance for an end point q inside the gap (theta_min from
 // both edges) and inserts from the first one whose projection prefers n_p (paper: choosing n_q
 // would push the point out of the sphere, so such a q is skipped) and whose base point and
@@ -86,7 +94,7 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
         const Eigen::Vector3d base =
             centre + std::min(distance / 2.0, params_.radius) * (qp - centre) / distance;
         // The cheap test first: a base point already crowded is not worth projecting.
-        if (state_.has_point_within(base, params_.min_separation)) continue;
+        if (crowded(base, normal)) continue;
         Eigen::Vector3d point, point_normal = normal;
         if (placement_) {
             if (!placement_(base, point, point_normal)) continue;
@@ -98,7 +106,7 @@ bool SurfaceGapFiller::try_end_points(const Eigen::Vector3d& centre, const Eigen
             }
             point = base + along_p * normal;
         }
-        if (state_.has_point_within(point, params_.min_separation)) continue;
+        if (crowded(point, normal)) continue;
         state_.insert(point, point_normal, Eigen::Vector3d::Zero(), params_.label, -1, false);
         return true;
     }

@@ -38,6 +38,9 @@ class SurfaceGapFiller {
   private:
     bool try_end_points(const Eigen::Vector3d& centre, const Eigen::Vector3d& normal,
                         const AngularGap& gap, const TangentFrame& frame);
+    // Whether `point` lies too near an existing point to insert (GapFillRule::min_separation,
+    // a cylinder along `normal` when separation_height is set).
+    bool crowded(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const;
 
     InsertionState& state_;
     GapFillRule params_;
