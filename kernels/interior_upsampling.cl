@@ -16,9 +16,9 @@ __kernel void interior_upsampling(LR_COLOUR_PASS_ARGUMENTS, float radius, float 
     const int k = (int)get_global_id(0);
     if (k >= colour_count) return;
     LR_COLOUR_PASS_GRID(g, k);
-    const Rule rule = make_surface_rule(radius, radius_max, theta_c, theta_min, min_separation,
-                                        separation_height, projector_radius, inv_sigma_f_sq,
-                                        inv_g_scale, cap);
+    const Rule rule =
+        make_surface_rule(radius, radius_max, theta_c, theta_min, min_separation, separation_height,
+                          projector_radius, inv_sigma_f_sq, inv_g_scale, cap);
     int4 counts = (int4)(0);
     /* What lands in the cell from here on waits for the next sweep (take_visit). */
     const int end = g.start[g.cell] + g.count[g.cell];
