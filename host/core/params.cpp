@@ -201,7 +201,8 @@ RefineParams RefineParams::resolve(double s) const {
     out.interior_follow.radius = or_default(interior_follow.radius, r);
     out.boundary_push.window = or_default(boundary_push.window, 2.0 * r);
     out.upsampling.gamma = or_default(upsampling.gamma, s);
-    out.upsampling.gamma_max = or_default(upsampling.gamma_max, kDefaultReachInGamma * out.upsampling.gamma);
+    out.upsampling.gamma_max =
+        or_default(upsampling.gamma_max, kDefaultReachInGamma * out.upsampling.gamma);
     out.enhance.gamma_enhance = or_default(enhance.gamma_enhance, out.upsampling.gamma / 2.0);
 
     check_resolved_length("normals.radius", out.normals.radius);

@@ -17,11 +17,11 @@ PassCounts OpenClBackend::upsample_interior(PointCloud& cloud, const GapFillRule
     // (radius + the projector's reach, which also bounds the projected point's offset) and the
     // separation test around the inserted point (+ min_separation, or the half-diagonal of its
     // cylinder). 1% over, for rounding.
-    const double separation_reach =
-        rule.separation_height > 0.0 ? std::hypot(rule.min_separation, rule.separation_height)
-                                     : rule.min_separation;
-    stage.width = 1.01 * std::max(rule.radius_max,
-                                  rule.radius + rule.projector_reach() + separation_reach);
+    const double separation_reach = rule.separation_height > 0.0
+                                        ? std::hypot(rule.min_separation, rule.separation_height)
+                                        : rule.min_separation;
+    stage.width =
+        1.01 * std::max(rule.radius_max, rule.radius + rule.projector_reach() + separation_reach);
     stage.nearest_reach = rule.radius_max;
     stage.label = rule.label;
     stage.progress = rule.progress;

@@ -38,10 +38,10 @@ struct GapFillRule {
     /// The bilateral projector's neighbourhood around a base point, metres (D9: sigma_f is half
     /// of it); 0 = radius_max. Surface passes only.
     double projector_radius = 0.0;
-    double theta_c = 0.0;     ///< a gap is open when larger than this
-    double theta_min = 0.0;   ///< an end point keeps this angle from both gap edges (3.1)
-    double sigma_g = 0.0;     ///< the projector's influence angle
-    int cap = 32;             ///< insertions per visited point at most (D10)
+    double theta_c = 0.0;    ///< a gap is open when larger than this
+    double theta_min = 0.0;  ///< an end point keeps this angle from both gap edges (3.1)
+    double sigma_g = 0.0;    ///< the projector's influence angle
+    int cap = 32;            ///< insertions per visited point at most (D10)
     /// A point nearer than this (metres) to any point is not inserted; 0 = no check. Surface
     /// passes only: the line passes keep half their radius.
     double min_separation = 0.0;
@@ -55,7 +55,9 @@ struct GapFillRule {
     PassProgress progress;
 
     /// The projector's radius in effect: projector_radius, or radius_max when that is 0.
-    double projector_reach() const { return projector_radius > 0.0 ? projector_radius : radius_max; }
+    double projector_reach() const {
+        return projector_radius > 0.0 ? projector_radius : radius_max;
+    }
 };
 
 /// What one gap-filling pass did.
