@@ -41,6 +41,14 @@ void require_directions(const PointCloud& cloud, const std::vector<Eigen::Vector
     }
 }
 
+// The reach the bilateral projector (D9) and feature enhancing keep: gamma_max up to its
+// default, 2 gamma. A wider gamma_max only lets interior end points lie farther away; a
+// projector as wide made up-sampling at 3 gamma 1.4x slower (docs/decisions.md, "End-point
+// reach").
+double kept_reach(const UpsamplingParams& params) {
+    return std::min(params.gamma_max, kDefaultReachInGamma * params.gamma);
+}
+
 GapFillRule make_rule(const UpsamplingParams& params, double radius, PointLabel label) {
     GapFillRule rule;
     rule.radius = radius;
@@ -93,7 +101,7 @@ UpsamplingReport upsample_interior(PointCloud& cloud, const UpsamplingParams& pa
     if (!cloud.empty()) {
         auto rule = make_rule(params, params.gamma, PointLabel::kInsertedInterior);
         rule.min_separation = params.min_separation * params.gamma;
-        rule.projector_radius = std::min(params.gamma_max, kDefaultReachInGamma * params.gamma);
+        rule.projector_radius = kept_reach(params);
         if (params.separation_height > 0.0) {
             rule.separation_height =
                 std::max(params.separation_height, params.min_separation) * params.gamma;
@@ -140,9 +148,8 @@ EnhanceReport enhance_features(PointCloud& cloud, std::vector<Eigen::Vector3d>& 
     report.boundary.name = "boundary_enhancing";
     if (enhance.enabled && !cloud.empty()) {
         auto rule = make_rule(params, enhance.gamma_enhance, PointLabel::kInsertedFeature);
-        // Enhancing fills at gamma_e near features, where gaps are short: a reach widened to
-        // bridge holes would only make its models and shells dearer.
-        rule.radius_max = std::min(params.gamma_max, kDefaultReachInGamma * params.gamma);
+        // Enhancing fills at gamma_e near features, where gaps are short.
+        rule.radius_max = kept_reach(params);
         rule.min_separation = enhance.min_separation * enhance.gamma_enhance;
         rule.progress = pass_progress(progress, "feature_enhancing");
         const FeatureCounts counts = passes_of(backend).enhance_features(

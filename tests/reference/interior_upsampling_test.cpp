@@ -231,10 +231,10 @@ InsertedHeights noisy_plane_insertions(Backend& backend, double reach_in_gamma, 
 }
 
 // A reach of 3 gamma bridges end points across the noisy slab; with a spherical separation
-// test the inserted points then stack into layers (reference: 8,184 inserted at a mean 93 mm
-// off the roof, against 4,573 at 24 mm with the default reach). Measured across the normal
+// test the inserted points then stack into layers (reference: 9,442 inserted at a mean 103 mm
+// off the roof, against 4,847 at 24 mm with the default reach). Measured across the normal
 // with a cylinder one gamma high each way, they keep to the roof as at the default reach
-// (5,141 at 24 mm).
+// (5,455 at 25 mm).
 TEST_P(WideReachTest, ACylinderSeparationKeepsAWideReachOnANoisyRoof) {
     const InsertedHeights standard = noisy_plane_insertions(backend(), 2.0, 0.0);
     const InsertedHeights sphere = noisy_plane_insertions(backend(), 3.0, 0.0);
