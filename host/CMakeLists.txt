@@ -11,7 +11,8 @@ set(neighbours_sources
     neighbours/shared_lists.cpp
     neighbours/stage_lists.cpp)
 set(pipeline_sources
-    pipeline/duplicate_collapse.cpp pipeline/memory_estimate.cpp pipeline/refine.cpp
+    pipeline/duplicate_collapse.cpp pipeline/memory_estimate.cpp pipeline/point_subset.cpp
+    pipeline/refine.cpp
     pipeline/boundary_push.cpp
     pipeline/roof_blocks.cpp
     pipeline/smoothing_stages.cpp

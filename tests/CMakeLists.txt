@@ -51,7 +51,8 @@ function(lidar_refine_test path)
 endfunction()
 
 foreach(name IN ITEMS discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
-                      point_cloud progress_meter render shared_lists synth synth_truth tile_grid)
+                      point_cloud point_subset progress_meter render shared_lists synth synth_truth
+                      tile_grid)
     lidar_refine_test(unit/${name}_test)
 endforeach()
 foreach(name IN ITEMS bad_input las las_errors las_extra_bytes las_real_data las_stream ply xyz)

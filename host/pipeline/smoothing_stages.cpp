@@ -11,6 +11,7 @@
 #include "lidar_refine/stages.hpp"
 #include "neighbours/stage_lists.hpp"
 #include "pipeline/compute_backend.hpp"
+#include "pipeline/point_subset.hpp"
 #include "pipeline/stage_functions.hpp"
 
 namespace lidar_refine {
@@ -125,11 +126,17 @@ std::vector<Eigen::Vector3d> estimate_boundary_directions(const PointCloud& clou
                                                           Backend& backend) {
     params.validate();
     require_boundary_labels(cloud, "estimate_boundary_directions");
-    const BoundaryLists lists =
-        build_boundary_lists(cloud.positions, boundary_flags(cloud), cloud.roof_blocks,
-                             static_cast<std::size_t>(params.k), 0.0);
-    std::vector<Eigen::Vector3d> directions;
-    passes_of(backend).estimate_boundary_directions(cloud.positions, lists.block_knn, directions);
+    const std::vector<std::uint8_t> flags = boundary_flags(cloud);
+    const BoundaryLists lists = build_boundary_lists(cloud.positions, flags, cloud.roof_blocks,
+                                                     static_cast<std::size_t>(params.k), 0.0);
+    // Interior points have empty rows, for which every backend gives the zero direction.
+    std::vector<Eigen::Vector3d> directions(cloud.size(), Eigen::Vector3d::Zero());
+    const PointSubset boundary(flags);
+    if (boundary.size() == 0) return directions;
+    std::vector<Eigen::Vector3d> part;
+    passes_of(backend).estimate_boundary_directions(boundary.gather(cloud.positions),
+                                                    boundary.restrict(lists.block_knn), part);
+    boundary.scatter(part, directions);
     return directions;
 }
 
@@ -144,16 +151,23 @@ void smooth_boundary_directions(const PointCloud& cloud, std::vector<Eigen::Vect
                          " directions for " + std::to_string(cloud.size()) + " points");
     }
     if (params.iterations == 0 || cloud.empty()) return;
-    const BoundaryLists lists = build_boundary_lists(cloud.positions, boundary_flags(cloud),
-                                                     cloud.roof_blocks, 0, params.radius);
-    std::vector<Eigen::Vector3d> next;
-    const HeldInputs held(passes_of(backend),
-                          {&cloud.positions, &lists.xy_radius, &lists.block_xy_radius});
+    const std::vector<std::uint8_t> flags = boundary_flags(cloud);
+    const BoundaryLists lists =
+        build_boundary_lists(cloud.positions, flags, cloud.roof_blocks, 0, params.radius);
+    // Boundary rows name boundary points only; interior points keep their direction.
+    const PointSubset boundary(flags);
+    if (boundary.size() == 0) return;
+    const std::vector<Eigen::Vector3d> positions = boundary.gather(cloud.positions);
+    const NeighbourLists xy_radius = boundary.restrict(lists.xy_radius);
+    const NeighbourLists block_xy_radius = boundary.restrict(lists.block_xy_radius);
+    std::vector<Eigen::Vector3d> part = boundary.gather(directions), next;
+    const HeldInputs held(passes_of(backend), {&positions, &xy_radius, &block_xy_radius});
     for (int it = 0; it < params.iterations; ++it) {
-        passes_of(backend).smooth_boundary_directions(cloud.positions, directions, lists.xy_radius,
-                                                      lists.block_xy_radius, params, next);
-        directions.swap(next);
+        passes_of(backend).smooth_boundary_directions(positions, part, xy_radius, block_xy_radius,
+                                                      params, next);
+        part.swap(next);
     }
+    boundary.scatter(part, directions);
 }
 
 BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
@@ -180,26 +194,42 @@ BoundarySmoothingCounts smooth_boundary_positions(PointCloud& cloud,
     const NeighbourLists follow_lists =
         follow.enabled ? interior_to_boundary_lists(cloud.positions, flags, follow.radius)
                        : NeighbourLists{};
-    const std::vector<Eigen::Vector3d> start = cloud.positions;
-    std::vector<std::uint8_t> followed_any(cloud.size(), 0), followed;
-    std::vector<Eigen::Vector3d> moved, next;
+    // The passes read and move the boundary points and the interior points with a boundary
+    // point in follow reach; no other point has a row.
+    std::vector<std::uint8_t> touched = flags;
+    if (follow.enabled) {
+        for (std::size_t i = 0; i < touched.size(); ++i) touched[i] |= follow_lists.count(i) > 0;
+    }
+    const PointSubset subset(touched);
+    if (subset.size() == 0) return counts;
+    const std::vector<Eigen::Vector3d> start = subset.gather(cloud.positions);
+    const std::vector<Eigen::Vector3d> normals = subset.gather(cloud.normals);
+    const std::vector<Eigen::Vector3d> part_directions = subset.gather(directions);
+    const NeighbourLists xy_radius = subset.restrict(lists.xy_radius);
+    const NeighbourLists block_xy_radius = subset.restrict(lists.block_xy_radius);
+    const NeighbourLists follow_rows =
+        follow.enabled ? subset.restrict(follow_lists) : NeighbourLists{};
+    const std::vector<std::uint8_t> part_flags = subset.gather(flags);
+    std::vector<Eigen::Vector3d> positions = start, moved, next;
+    std::vector<std::uint8_t> followed_any(subset.size(), 0), followed;
     ComputeBackend& passes = passes_of(backend);
-    const HeldInputs held(passes, {&cloud.normals, &directions, &lists.xy_radius,
-                                   &lists.block_xy_radius, &follow_lists});
+    const HeldInputs held(passes,
+                          {&normals, &part_directions, &xy_radius, &block_xy_radius, &follow_rows});
     for (int it = 0; it < params.iterations; ++it) {
-        passes.smooth_boundary_positions(cloud.positions, cloud.normals, directions,
-                                         lists.xy_radius, lists.block_xy_radius, params, moved);
+        passes.smooth_boundary_positions(positions, normals, part_directions, xy_radius,
+                                         block_xy_radius, params, moved);
         if (follow.enabled) {
-            passes.follow_interior(cloud.positions, moved, follow_lists, next, followed);
-            for (std::size_t i = 0; i < followed.size(); ++i) followed_any[i] |= followed[i];
-            cloud.positions.swap(next);
+            passes.follow_interior(positions, moved, follow_rows, next, followed);
+            for (std::size_t k = 0; k < followed.size(); ++k) followed_any[k] |= followed[k];
+            positions.swap(next);
         } else {
-            cloud.positions.swap(moved);
+            positions.swap(moved);
         }
     }
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        if (flags[i] != 0 && cloud.positions[i] != start[i]) ++counts.boundary_moved;
-        counts.interior_followed += followed_any[i];
+    subset.scatter(positions, cloud.positions);
+    for (std::size_t k = 0; k < subset.size(); ++k) {
+        if (part_flags[k] != 0 && positions[k] != start[k]) ++counts.boundary_moved;
+        counts.interior_followed += followed_any[k];
     }
     return counts;
 }
