@@ -61,6 +61,7 @@ set(opencl_sources
     opencl/runtime/kernel_args.cpp
     opencl/runtime/kernel_source.cpp
     opencl/runtime/point_field.cpp
+    opencl/runtime/program_binary_cache.cpp
     opencl/runtime/session.cpp
     opencl/runtime/transfer.cpp
     opencl/runtime/workspace.cpp)

@@ -93,12 +93,12 @@ std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options);
 std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options);
 
 /// Below this many points `--backend auto` runs the serial reference when the selected device is
-/// a CPU: the engine's start-up on PoCL (context, kernels from PoCL's cache: about 0.6 s) costs
-/// more than its passes save. With up-sampling and enhancing on the engine the default refine
-/// meets the reference at about 60k points and gains 1.3x at 100k and 150k (the smoothing step
-/// alone loses 0.1-0.2 s there; docs/performance.md). Not applied to GPUs, where no crossover
-/// has been measured.
-constexpr std::size_t kAutoCpuEngineMinimumPoints = 100000;
+/// a CPU: the engine's start-up on PoCL (context, kernels from the stored binaries: about 0.1 s)
+/// costs more than its passes save. The default refine meets the reference at about 10k points
+/// and gains 1.15-1.2x at 30k and 1.4x at 50k; the smoothing step alone ties from 30k
+/// (docs/performance.md, "Kernel binaries kept between runs"). Not applied to GPUs, where no
+/// crossover has been measured.
+constexpr std::size_t kAutoCpuEngineMinimumPoints = 30000;
 
 /// Whether `--backend auto` runs the serial reference for a cloud of `point_count` points although
 /// a device exists: the selected device is a CPU (checked without starting it) and the cloud has

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "opencl/runtime/kernel_args.hpp"
 #include "opencl/runtime/kernel_source.hpp"
 #include "opencl/runtime/point_field.hpp"
+#include "opencl/runtime/program_binary_cache.hpp"
 #include "opencl/runtime/session.hpp"
 #include "pipeline/compute_backend.hpp"
 #include "support/cli_runner.hpp"
@@ -267,6 +269,124 @@ TEST(OpenClKernels, ProgramsAreBuiltOncePerKernelAndOptions) {
     const opencl::Session b{OpenClOptions{}};
     EXPECT_EQ(&a.device(), &b.device());
     EXPECT_NE(a.queue(), b.queue());
+}
+
+// The binaries kept between runs (opencl/runtime/program_binary_cache.hpp): an entry is found
+// under exactly the key it was stored with, and anything else reads as no entry.
+TEST(ProgramBinaryCache, AnEntryReadsBackOnlyUnderItsWholeKey) {
+    testing::TempDir dir("program_binary_cache");
+    const opencl::ProgramBinaryCache cache(dir.file("kernels"));
+    const std::vector<unsigned char> binary{0, 1, 2, 255, '\n', 7};
+    EXPECT_FALSE(cache.load("key").has_value());
+    cache.store("key", binary);  // creates the folder
+    ASSERT_TRUE(cache.load("key").has_value());
+    EXPECT_EQ(*cache.load("key"), binary);
+    EXPECT_FALSE(cache.load("key2").has_value());
+
+    // Another key's entry under this key's file name (a hash collision) is not this entry.
+    const std::string stored = testing::read_file_bytes(cache.path_for("key"));
+    std::ofstream(cache.path_for("yek"), std::ios::binary) << stored;
+    EXPECT_FALSE(cache.load("yek").has_value());
+    // A truncated entry or a foreign file reads as none.
+    std::ofstream(cache.path_for("key"), std::ios::binary) << stored.substr(0, 20);
+    EXPECT_FALSE(cache.load("key").has_value());
+    std::ofstream(cache.path_for("key"), std::ios::binary) << "not an entry";
+    EXPECT_FALSE(cache.load("key").has_value());
+    cache.store("key", binary);  // replaces it
+    EXPECT_EQ(cache.load("key").value_or(std::vector<unsigned char>{}), binary);
+}
+
+TEST(ProgramBinaryCache, ADisabledOrUnwritableCacheStoresNothingAndRaisesNothing) {
+    const opencl::ProgramBinaryCache disabled("");
+    EXPECT_FALSE(disabled.enabled());
+    disabled.store("key", {1, 2, 3});
+    EXPECT_FALSE(disabled.load("key").has_value());
+
+    testing::TempDir dir("program_binary_cache_unwritable");
+    std::ofstream(dir.file("a_file")) << "x";
+    const opencl::ProgramBinaryCache under_a_file(dir.file("a_file") + "/kernels");
+    EXPECT_NO_THROW(under_a_file.store("key", {1, 2, 3}));
+    EXPECT_FALSE(under_a_file.load("key").has_value());
+}
+
+TEST(ProgramBinaryCache, TheEnvironmentNamesTheFolder) {
+    {
+        const ScopedEnv named("LIDAR_REFINE_KERNEL_CACHE", "/some/where");
+        EXPECT_EQ(opencl::ProgramBinaryCache::from_environment().folder(), "/some/where");
+    }
+    for (const char* off : {"off", "0"}) {
+        const ScopedEnv named("LIDAR_REFINE_KERNEL_CACHE", off);
+        EXPECT_FALSE(opencl::ProgramBinaryCache::from_environment().enabled()) << off;
+    }
+    const ScopedEnv unnamed("LIDAR_REFINE_KERNEL_CACHE", nullptr);
+    {
+        const ScopedEnv xdg("XDG_CACHE_HOME", "/xdg");
+        EXPECT_EQ(opencl::ProgramBinaryCache::from_environment().folder(),
+                  "/xdg/lidar-refine/kernels");
+    }
+    const ScopedEnv no_xdg("XDG_CACHE_HOME", nullptr);
+    {
+        const ScopedEnv home("HOME", "/home/user");
+        EXPECT_EQ(opencl::ProgramBinaryCache::from_environment().folder(),
+                  "/home/user/.cache/lidar-refine/kernels");
+    }
+    const ScopedEnv no_home("HOME", nullptr);
+    EXPECT_FALSE(opencl::ProgramBinaryCache::from_environment().enabled());
+}
+
+// A program is stored as the device's binary when first built and loaded from it by a later
+// context; an entry the driver cannot use is rebuilt from source and replaced.
+TEST(OpenClKernels, ProgramsAreKeptAsBinariesBetweenContexts) {
+    testing::TempDir dir("opencl_binaries");
+    const ScopedEnv env("LIDAR_REFINE_KERNEL_CACHE", dir.path().c_str());
+    const opencl::DeviceEntry entry = opencl::find_device(OpenClOptions{});
+    {
+        opencl::DeviceContext first(entry);
+        first.program("normal_smoothing", "");
+        EXPECT_EQ(first.binary_loads(), 0u);
+    }
+    const std::string stored = dir.listing();
+    ASSERT_FALSE(stored.empty()) << "the first build stores its binary";
+    {
+        opencl::DeviceContext second(entry);
+        second.program("normal_smoothing", "");
+        EXPECT_EQ(second.build_count(), 1u);
+        EXPECT_EQ(second.binary_loads(), 1u);
+        second.program("normal_smoothing", "-DLR_TEST_OPTION=1");  // another key
+        EXPECT_EQ(second.binary_loads(), 1u);
+    }
+    // Damage the binary inside every entry (the header and key stay valid): the driver refuses
+    // it and the program is built from source again.
+    for (std::size_t start = 0, end = 0; start < stored.size(); start = end + 1) {
+        end = std::min(stored.find('\n', start), stored.size());
+        const std::string file = dir.file(stored.substr(start, end - start));
+        std::string bytes = testing::read_file_bytes(file);
+        ASSERT_GT(bytes.size(), 64u);
+        bytes.resize(bytes.size() - bytes.size() / 4);
+        for (std::size_t k = bytes.size() - 32; k < bytes.size(); ++k) bytes[k] = '\x5a';
+        std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    }
+    opencl::DeviceContext third(entry);
+    EXPECT_NE(third.program("normal_smoothing", ""), nullptr);
+    EXPECT_EQ(third.build_count(), 1u);
+    EXPECT_EQ(third.binary_loads(), 0u);
+}
+
+// The command line gives the same bytes with the cache off, storing, and loading.
+TEST(OpenClKernels, StoredBinariesGiveTheSameOutputBytes) {
+    testing::TempDir dir("opencl_binaries_cli");
+    ASSERT_EQ(testing::run_cli("synth gable " + dir.file("in.ply")).exit_code, 0);
+    const std::string cache = "LIDAR_REFINE_KERNEL_CACHE=" + dir.file("cache");
+    const std::string refine = "refine " + dir.file("in.ply") + " --backend opencl ";
+    ASSERT_EQ(
+        testing::run_cli(refine + dir.file("off.ply"), "LIDAR_REFINE_KERNEL_CACHE=off").exit_code,
+        0);
+    ASSERT_EQ(testing::run_cli(refine + dir.file("stored.ply"), cache).exit_code, 0);
+    ASSERT_EQ(testing::run_cli(refine + dir.file("loaded.ply"), cache).exit_code, 0);
+    const std::string off = testing::read_file_bytes(dir.file("off.ply"));
+    ASSERT_FALSE(off.empty());
+    EXPECT_EQ(testing::read_file_bytes(dir.file("stored.ply")), off);
+    EXPECT_EQ(testing::read_file_bytes(dir.file("loaded.ply")), off);
 }
 
 TEST(OpenClKernels, AWorkGroupSizeAboveTheLimitIsAClearError) {

@@ -25,6 +25,42 @@ std::string build_log(cl_program program, cl_device_id device) {
     return log;
 }
 
+std::string all_options_of(const std::string& options) {
+    return options.empty() ? std::string(kBaseOptions) : std::string(kBaseOptions) + " " + options;
+}
+
+std::string device_string(cl_device_id device, cl_device_info what) {
+    std::size_t size = 0;
+    if (clGetDeviceInfo(device, what, 0, nullptr, &size) != CL_SUCCESS || size == 0) return {};
+    std::string text(size, '\0');
+    if (clGetDeviceInfo(device, what, size, text.data(), nullptr) != CL_SUCCESS) return {};
+    while (!text.empty() && text.back() == '\0') text.pop_back();
+    return text;
+}
+
+// Everything a binary depends on: the device and its driver, the options and the source.
+std::string binary_key(const DeviceEntry& entry, const std::string& all_options,
+                       const std::string& source) {
+    return entry.info.platform + "\n" + entry.info.name + "\n" + entry.info.version + "\n" +
+           device_string(entry.device, CL_DRIVER_VERSION) + "\n" + all_options + "\n" + source;
+}
+
+// The device's binary of a built program; empty if the driver gives none.
+std::vector<unsigned char> program_binary(cl_program program) {
+    std::size_t size = 0;
+    if (clGetProgramInfo(program, CL_PROGRAM_BINARY_SIZES, sizeof size, &size, nullptr) !=
+            CL_SUCCESS ||
+        size == 0) {
+        return {};
+    }
+    std::vector<unsigned char> binary(size);
+    unsigned char* data = binary.data();
+    if (clGetProgramInfo(program, CL_PROGRAM_BINARIES, sizeof data, &data, nullptr) != CL_SUCCESS) {
+        return {};
+    }
+    return binary;
+}
+
 }  // namespace
 
 std::shared_ptr<DeviceContext> DeviceContext::for_device(const DeviceEntry& entry) {
@@ -40,7 +76,8 @@ std::shared_ptr<DeviceContext> DeviceContext::for_device(const DeviceEntry& entr
     return shared;
 }
 
-DeviceContext::DeviceContext(const DeviceEntry& entry) : entry_(entry) {
+DeviceContext::DeviceContext(const DeviceEntry& entry)
+    : entry_(entry), binaries_(ProgramBinaryCache::from_environment()) {
     const cl_context_properties properties[] = {
         CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(entry.platform), 0};
     cl_int code = CL_SUCCESS;
@@ -54,9 +91,35 @@ cl_program DeviceContext::program(const std::string& kernel, const std::string& 
     auto key = std::make_pair(kernel, options);
     auto found = programs_.find(key);
     if (found != programs_.end()) return found->second.get();
-    ProgramHandle built = build(kernel, kernel_source(kernel + ".cl"), options);
+    const std::string source = kernel_source(kernel + ".cl");
+    const std::string cache_key = binary_key(entry_, all_options_of(options), source);
+    ProgramHandle built;
+    if (const auto binary = binaries_.load(cache_key)) built = build_from_binary(*binary, options);
+    if (built) {
+        ++binary_loads_;
+    } else {
+        built = build(kernel, source, options);
+        binaries_.store(cache_key, program_binary(built.get()));
+    }
     ++build_count_;
     return programs_.emplace(std::move(key), std::move(built)).first->second.get();
+}
+
+ProgramHandle DeviceContext::build_from_binary(const std::vector<unsigned char>& binary,
+                                               const std::string& options) const {
+    const unsigned char* data = binary.data();
+    const std::size_t size = binary.size();
+    cl_int status = CL_SUCCESS;
+    cl_int code = CL_SUCCESS;
+    ProgramHandle program(
+        clCreateProgramWithBinary(context_.get(), 1, &entry_.device, &size, &data, &status, &code));
+    if (code != CL_SUCCESS || status != CL_SUCCESS || !program) return ProgramHandle();
+    const std::string all_options = all_options_of(options);
+    if (clBuildProgram(program.get(), 1, &entry_.device, all_options.c_str(), nullptr, nullptr) !=
+        CL_SUCCESS) {
+        return ProgramHandle();  // a binary the driver no longer takes: build from source
+    }
+    return program;
 }
 
 ProgramHandle DeviceContext::build(const std::string& kernel, const std::string& source,
@@ -66,8 +129,7 @@ ProgramHandle DeviceContext::build(const std::string& kernel, const std::string&
     cl_int code = CL_SUCCESS;
     ProgramHandle program(clCreateProgramWithSource(context_.get(), 1, &text, &length, &code));
     check(code, "clCreateProgramWithSource");
-    const std::string all_options =
-        options.empty() ? std::string(kBaseOptions) : std::string(kBaseOptions) + " " + options;
+    const std::string all_options = all_options_of(options);
     code = clBuildProgram(program.get(), 1, &entry_.device, all_options.c_str(), nullptr, nullptr);
     if (code == CL_BUILD_PROGRAM_FAILURE || code == CL_INVALID_BUILD_OPTIONS) {
         std::string log = build_log(program.get(), entry_.device);
@@ -81,6 +143,11 @@ ProgramHandle DeviceContext::build(const std::string& kernel, const std::string&
 std::size_t DeviceContext::build_count() const {
     const std::lock_guard<std::mutex> lock(mutex_);
     return build_count_;
+}
+
+std::size_t DeviceContext::binary_loads() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return binary_loads_;
 }
 
 }  // namespace lidar_refine::opencl

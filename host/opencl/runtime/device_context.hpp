@@ -11,9 +11,11 @@
 #include <mutex>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "opencl/runtime/cl_handle.hpp"
 #include "opencl/runtime/device_selection.hpp"
+#include "opencl/runtime/program_binary_cache.hpp"
 
 namespace lidar_refine::opencl {
 
@@ -32,6 +34,8 @@ class DeviceContext {
 
     /// The built program of kernels/`kernel`.cl with build `options` (appended to
     /// "-cl-std=CL1.2"): built on first request, then the same program every time. Thread-safe.
+    /// The first request loads the device binary an earlier run stored (ProgramBinaryCache)
+    /// where there is one for exactly this source, options and driver, and stores it otherwise.
     /// Throws KernelBuildError with the build log.
     cl_program program(const std::string& kernel, const std::string& options);
 
@@ -42,13 +46,21 @@ class DeviceContext {
 
     /// How many programs program() has built (cache misses) so far.
     std::size_t build_count() const;
+    /// How many of those came from stored binaries.
+    std::size_t binary_loads() const;
 
   private:
+    // The program of a stored binary, or a null handle when the driver refuses it.
+    ProgramHandle build_from_binary(const std::vector<unsigned char>& binary,
+                                    const std::string& options) const;
+
     DeviceEntry entry_;
     ContextHandle context_;
+    ProgramBinaryCache binaries_;
     mutable std::mutex mutex_;
     std::map<std::pair<std::string, std::string>, ProgramHandle> programs_;
     std::size_t build_count_ = 0;
+    std::size_t binary_loads_ = 0;
 };
 
 }  // namespace lidar_refine::opencl
