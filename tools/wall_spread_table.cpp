@@ -2,7 +2,9 @@
 // The Delft AHN3 crop's building points (class 6) are refined on the serial reference with
 // default parameters, and the boundary points near each edge of the official BGT footprints
 // (same RD New frame, EPSG:28992) are compared with the edge's line. The spread (standard
-// deviation of the signed distance) says how straight they run, the offset (mean absolute
+// deviation of the signed distance) says how straight they run, the robust spread (from the
+// median absolute deviation) how straight the points along the wall run without the boundary
+// points of holes, dormers and inner rows that share the band, the offset (mean absolute
 // distance) how far from the wall they lie, the outward mean on which side. Positions: the input
 // positions of the points the smoothing step labels boundary ("raw"), their smoothed positions,
 // and every boundary point after the whole pipeline, inserted ones included. Markdown on stdout;
@@ -17,6 +19,7 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -38,22 +41,48 @@ namespace {
 constexpr double kBand = 1.0;          // metres either side of the wall line
 constexpr double kCornerMargin = 0.5;  // metres kept clear of each end, so corners stay out
 constexpr std::size_t kMinWallPoints = 10;
+constexpr double kFarInside = 0.25;  // metres inside the wall: off the outline's row
 constexpr std::size_t kTopBuildings = 4;
 
 // Signed distances (positive outside the footprint) of the points near one wall.
 struct WallStats {
-    std::size_t count = 0;
-    double sum = 0.0, sum_sq = 0.0, sum_abs = 0.0;  // metres, square metres, metres
+    std::vector<double> distances;  // metres
 
-    void add(double d) {
-        ++count;
-        sum += d;
-        sum_sq += d * d;
-        sum_abs += std::abs(d);
+    std::size_t count() const { return distances.size(); }
+    void add(double d) { distances.push_back(d); }
+    double sum() const { return std::accumulate(distances.begin(), distances.end(), 0.0); }
+    double mean() const { return sum() / static_cast<double>(count()); }
+    double sum_abs() const {
+        double total = 0.0;
+        for (const double d : distances) total += std::abs(d);
+        return total;
     }
     double spread() const {
-        const double mean = sum / static_cast<double>(count);
-        return std::sqrt(std::max(0.0, sum_sq / static_cast<double>(count) - mean * mean));
+        const double m = mean();
+        double sum_sq = 0.0;
+        for (const double d : distances) sum_sq += (d - m) * (d - m);
+        return std::sqrt(sum_sq / static_cast<double>(count()));
+    }
+    // 1.4826 x the median absolute deviation from the median: the standard deviation of the
+    // points that run along the wall, not moved by the boundary points of holes, steps and inner
+    // rows that also lie in the band (a normal distribution's sigma).
+    double robust_spread() const {
+        std::vector<double> d = distances;
+        const double median = median_of(d);
+        for (double& x : d) x = std::abs(x - median);
+        return 1.4826 * median_of(d);
+    }
+
+  private:
+    static double median_of(std::vector<double>& values) {
+        const std::size_t half = values.size() / 2;
+        std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(half),
+                         values.end());
+        const double upper = values[half];
+        if (values.size() % 2 == 1) return upper;
+        return 0.5 *
+               (upper + *std::max_element(values.begin(),
+                                          values.begin() + static_cast<std::ptrdiff_t>(half)));
     }
 };
 
@@ -77,25 +106,32 @@ std::vector<WallStats> measure(const std::vector<Wall>& walls,
 // Weighted by point count over the selected walls.
 struct Summary {
     std::size_t walls = 0, points = 0;
-    double spread = 0.0, offset = 0.0, outward = 0.0;  // metres
+    double spread = 0.0, robust_spread = 0.0, offset = 0.0, outward = 0.0;  // metres
+    double far_inside = 0.0;  // share of the points more than kFarInside inside the wall
 };
 
 Summary summarise(const std::vector<WallStats>& stats, const std::vector<bool>& selected) {
     Summary s;
-    double spread_sum = 0.0, abs_sum = 0.0, signed_sum = 0.0;
+    double spread_sum = 0.0, robust_sum = 0.0, abs_sum = 0.0, signed_sum = 0.0;
+    std::size_t far_inside = 0;
     for (std::size_t w = 0; w < stats.size(); ++w) {
         if (!selected[w]) continue;
         ++s.walls;
-        s.points += stats[w].count;
-        spread_sum += stats[w].spread() * static_cast<double>(stats[w].count);
-        abs_sum += stats[w].sum_abs;
-        signed_sum += stats[w].sum;
+        const auto count = static_cast<double>(stats[w].count());
+        s.points += stats[w].count();
+        spread_sum += stats[w].spread() * count;
+        robust_sum += stats[w].robust_spread() * count;
+        abs_sum += stats[w].sum_abs();
+        signed_sum += stats[w].sum();
+        for (const double d : stats[w].distances) far_inside += d < -kFarInside ? 1 : 0;
     }
     if (s.points > 0) {
         const double n = static_cast<double>(s.points);
         s.spread = spread_sum / n;
+        s.robust_spread = robust_sum / n;
         s.offset = abs_sum / n;
         s.outward = signed_sum / n;
+        s.far_inside = static_cast<double>(far_inside) / n;
     }
     return s;
 }
@@ -187,8 +223,8 @@ Measured refine_and_measure(const lr::PointCloud& input, const std::vector<Wall>
     m.pipeline = measure(walls, xy_of(refined, refined_boundary));
     m.used.resize(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) {
-        m.used[w] =
-            std::min({m.raw[w].count, m.smoothed[w].count, m.pipeline[w].count}) >= kMinWallPoints;
+        m.used[w] = std::min({m.raw[w].count(), m.smoothed[w].count(), m.pipeline[w].count()}) >=
+                    kMinWallPoints;
     }
     m.spacing = report.smoothing.spacing;
     m.boundary_smoothed = labelled.size();
@@ -198,8 +234,11 @@ Measured refine_and_measure(const lr::PointCloud& input, const std::vector<Wall>
 }
 
 void print_overall(const std::vector<Wall>& walls, const Measured& m) {
-    std::printf("| walls | positions | walls | points | spread (m) | offset (m) | outward (m) |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| walls | positions | walls | points | spread (m) | robust spread (m) | offset (m) | "
+        "outward (m) | more than %.2f m inside |\n",
+        kFarInside);
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const char* kind : {"all", "outer", "shared"}) {
         std::vector<bool> selected = m.used;
         for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -210,8 +249,9 @@ void print_overall(const std::vector<Wall>& walls, const Measured& m) {
             {"raw", &m.raw}, {"smoothed", &m.smoothed}, {"pipeline", &m.pipeline}};
         for (const auto& [name, stats] : columns) {
             const Summary s = summarise(*stats, selected);
-            std::printf("| %s | %s | %zu | %zu | %.3f | %.3f | %+.3f |\n", kind, name, s.walls,
-                        s.points, s.spread, s.offset, s.outward);
+            std::printf("| %s | %s | %zu | %zu | %.3f | %.3f | %.3f | %+.3f | %.1f%% |\n", kind,
+                        name, s.walls, s.points, s.spread, s.robust_spread, s.offset, s.outward,
+                        100.0 * s.far_inside);
         }
     }
 }
