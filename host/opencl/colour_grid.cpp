@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "lidar_refine/error.hpp"
@@ -16,6 +17,78 @@ std::pair<float, float> split(double value) {
     const auto hi = static_cast<float>(value);
     return {hi, static_cast<float>(value - static_cast<double>(hi))};
 }
+
+// The kept cells (every occupied cell and the ring around it) in key order, and the cell of a
+// key. Where the grid has at most a cell a point (a city tile: tens of thousands of cells for a
+// million points) a table over every key of the grid finds them without sorting the points'
+// keys; otherwise the sorted keys and a binary search. Both give the same cells in the same
+// order.
+class KeptCells {
+  public:
+    KeptCells(const std::vector<std::int64_t>& point_keys, std::int64_t columns, std::int64_t rows,
+              int ring)
+        : total_(columns * rows) {
+        if (static_cast<double>(columns) * static_cast<double>(rows) <=
+            static_cast<double>(std::max<std::size_t>(point_keys.size(), 1024))) {
+            build_dense(point_keys, columns, ring);
+        } else {
+            build_sparse(point_keys, columns, ring);
+        }
+    }
+
+    const std::vector<std::int64_t>& keys() const { return keys_; }
+
+    /// The cell of `key`, -1 where the grid keeps none.
+    cl_int cell_of(std::int64_t key) const {
+        if (!table_.empty()) {
+            return key >= 0 && key < total_ ? table_[static_cast<std::size_t>(key)] : -1;
+        }
+        const auto found = std::lower_bound(keys_.begin(), keys_.end(), key);
+        return found != keys_.end() && *found == key ? static_cast<cl_int>(found - keys_.begin())
+                                                     : -1;
+    }
+
+  private:
+    void build_dense(const std::vector<std::int64_t>& point_keys, std::int64_t columns, int ring) {
+        const auto total = static_cast<std::size_t>(total_);
+        std::vector<std::uint8_t> occupied(total, 0);
+        for (const std::int64_t key : point_keys) occupied[static_cast<std::size_t>(key)] = 1;
+        // Marked 0 while kept, then numbered in key order. The grid's margins keep every ring
+        // cell inside it.
+        table_.assign(total, -1);
+        for (std::size_t key = 0; key < total; ++key) {
+            if (occupied[key] == 0) continue;
+            for (int dy = -ring; dy <= ring; ++dy) {
+                for (int dx = -ring; dx <= ring; ++dx) {
+                    table_[key + static_cast<std::size_t>(dy * columns + dx)] = 0;
+                }
+            }
+        }
+        for (std::size_t key = 0; key < total; ++key) {
+            if (table_[key] < 0) continue;
+            table_[key] = static_cast<cl_int>(keys_.size());
+            keys_.push_back(static_cast<std::int64_t>(key));
+        }
+    }
+
+    void build_sparse(const std::vector<std::int64_t>& point_keys, std::int64_t columns, int ring) {
+        std::vector<std::int64_t> occupied = point_keys;
+        std::sort(occupied.begin(), occupied.end());
+        occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
+        keys_.reserve(occupied.size() * 4);
+        for (const std::int64_t key : occupied) {
+            for (int dy = -ring; dy <= ring; ++dy) {
+                for (int dx = -ring; dx <= ring; ++dx) keys_.push_back(key + dy * columns + dx);
+            }
+        }
+        std::sort(keys_.begin(), keys_.end());
+        keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    }
+
+    std::int64_t total_ = 0;
+    std::vector<std::int64_t> keys_;
+    std::vector<cl_int> table_;  // per key of the grid: its cell or -1; empty when sparse
+};
 
 }  // namespace
 
@@ -64,28 +137,12 @@ ColourGrid::ColourGrid(const std::vector<Eigen::Vector3d>& points, double width,
     std::vector<std::int64_t> point_keys(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) point_keys[i] = key_of(points[i]);
 
-    // The occupied cells and the ring around them.
-    std::vector<std::int64_t> occupied = point_keys;
-    std::sort(occupied.begin(), occupied.end());
-    occupied.erase(std::unique(occupied.begin(), occupied.end()), occupied.end());
-    std::vector<std::int64_t> keys;
-    keys.reserve(occupied.size() * 4);
-    for (const std::int64_t key : occupied) {
-        for (int dy = -room.ring; dy <= room.ring; ++dy) {
-            for (int dx = -room.ring; dx <= room.ring; ++dx)
-                keys.push_back(key + dy * columns + dx);
-        }
-    }
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    const KeptCells kept(point_keys, columns, rows, room.ring);
+    const std::vector<std::int64_t>& keys = kept.keys();
     if (keys.size() >= static_cast<std::size_t>(std::numeric_limits<cl_int>::max() / 9)) {
         throw InvalidParameter("colour grid: too many cells");
     }
-    auto cell_of = [&](std::int64_t key) -> cl_int {
-        const auto found = std::lower_bound(keys.begin(), keys.end(), key);
-        return found != keys.end() && *found == key ? static_cast<cl_int>(found - keys.begin())
-                                                    : -1;
-    };
+    auto cell_of = [&](std::int64_t key) { return kept.cell_of(key); };
 
     const std::size_t cells = keys.size();
     std::vector<cl_int> point_cell(points.size());
