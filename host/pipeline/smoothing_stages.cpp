@@ -1,7 +1,8 @@
 // The public smoothing stage functions (algorithm.md sections 1-2): validate once, build the
 // stage's neighbour lists once, run the iteration loop over double buffers, call the backend
 // once per pass. The *_with_lists variants are the stages' bodies; the smoothing step calls
-// them with lists it built itself and parameters it validated itself.
+// them with lists it built itself and parameters it validated itself. The boundary stages pass
+// the backend only the points they read and move (pipeline/point_subset.hpp).
 
 #include <string>
 #include <utility>
