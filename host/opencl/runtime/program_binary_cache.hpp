@@ -1,8 +1,8 @@
 #pragma once
 // Built programs kept on disk between runs, as the device's own binaries. PoCL keeps a cache of
 // its own, but it finds an entry by hashing the preprocessed source: every clBuildProgram from
-// source runs clang's preprocessor over opencl-c.h first, about 40 ms a program and 0.4 s of a
-// default refine's start on this CPU, cached or not. A program created from its binary skips
+// source runs clang's preprocessor over opencl-c.h first, about 0.5 s of every engine start on
+// this CPU (a dozen programs), cached or not. A program created from its binary skips
 // that step. docs/performance.md, "Kernel binaries kept between runs", has the measurements.
 //
 // Where: LIDAR_REFINE_KERNEL_CACHE names the folder ("off" or "0" turns the cache off); else
