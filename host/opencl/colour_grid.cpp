@@ -60,7 +60,8 @@ class KeptCells {
             if (occupied[key] == 0) continue;
             for (int dy = -ring; dy <= ring; ++dy) {
                 for (int dx = -ring; dx <= ring; ++dx) {
-                    table_[key + static_cast<std::size_t>(dy * columns + dx)] = 0;
+                    table_[static_cast<std::size_t>(static_cast<std::int64_t>(key) + dy * columns +
+                                                    dx)] = 0;
                 }
             }
         }
