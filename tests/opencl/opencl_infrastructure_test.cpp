@@ -335,7 +335,7 @@ TEST(ProgramBinaryCache, TheEnvironmentNamesTheFolder) {
 }
 
 // A program is stored as the device's binary when first built and loaded from it by a later
-// context; an entry the driver cannot use is rebuilt from source and replaced.
+// context; a damaged entry is not loaded and the program is built from source.
 TEST(OpenClKernels, ProgramsAreKeptAsBinariesBetweenContexts) {
     testing::TempDir dir("opencl_binaries");
     const ScopedEnv env("LIDAR_REFINE_KERNEL_CACHE", dir.path().c_str());
@@ -355,8 +355,8 @@ TEST(OpenClKernels, ProgramsAreKeptAsBinariesBetweenContexts) {
         second.program("normal_smoothing", "-DLR_TEST_OPTION=1");  // another key
         EXPECT_EQ(second.binary_loads(), 1u);
     }
-    // Damage the binary inside every entry (the header and key stay valid): the driver refuses
-    // it and the program is built from source again.
+    // Damage the binary inside every entry (the header and key stay valid): the entry's hash of
+    // its binary no longer matches, so it never reaches the driver.
     for (std::size_t start = 0, end = 0; start < stored.size(); start = end + 1) {
         end = std::min(stored.find('\n', start), stored.size());
         const std::string file = dir.file(stored.substr(start, end - start));
