@@ -1,5 +1,9 @@
 #include "cli/refine_options.hpp"
 
+#include <string>
+
+#include "lidar_refine/opencl.hpp"
+
 namespace lidar_refine::cli {
 namespace {
 
@@ -125,8 +129,9 @@ std::vector<OptionSpec> refine_option_table(RefineCommandOptions& o) {
          store_string(o.classes)},
         {"--backend",
          {"NAME"},
-         "auto (OpenCL when a device exists, the reference below 400000 points on a CPU "
-         "device), serial or opencl",
+         "auto (OpenCL when a device exists, the reference below " +
+             std::to_string(kAutoCpuEngineMinimumPoints) +
+             " points on a CPU device), serial or opencl",
          store_string(o.backend)},
         {"--device",
          {"TEXT"},
