@@ -16,7 +16,8 @@
  * count as ties (shared_types.h), so exact-arithmetic ties of regular grids do not flip on float
  * rounding.
  *
- * Private memory: up to LR_BOUNDARY_SORT_CAP angles are insertion-sorted in a private array;
+ * Private memory: up to LR_BOUNDARY_SORT_CAP angles are kept in a private array and their largest
+ * gap found by buckets in linear time (largest_gap_of; an insertion sort took half the kernel);
  * with more neighbours an exact O(k^2) successor search recomputes angles and stores none.
  *
  * NDRange: 1D, one work-item per point; global size >= count, extra work-items return.
@@ -27,8 +28,7 @@
  *   kept_counts int[count]
  */
 #include "common.clh"
-
-#define kTwoPi 6.28318530717958647692f
+#include "largest_gap.clh"
 
 typedef struct {
     float3 n, u, v;
@@ -52,12 +52,12 @@ float largest_gap_unsorted(__global const float* positions, int stride, int i,
     for (int a = 0, ka = 0; ka < used; ++a) {
         if (!project(positions, stride, i, row[a], f, &qa)) continue;
         const float angle_a = lr_atan2(qa.y, qa.x);
-        float successor = kTwoPi;
+        float successor = LR_TWO_PI;
         for (int b = 0, kb = 0; kb < used && b < row_length; ++b) {
             if (!project(positions, stride, i, row[b], f, &qb)) continue;
             if (kb++ == ka) continue;
             float diff = lr_atan2(qb.y, qb.x) - angle_a;
-            if (diff <= 0.0f) diff += kTwoPi;
+            if (diff <= 0.0f) diff += LR_TWO_PI;
             successor = fmin(successor, diff);
         }
         gap = fmax(gap, successor);
@@ -91,6 +91,7 @@ __kernel void boundary_detection(__global const float* positions, const int stri
      * overall)): one pass that stops once the radius prefix is done and m are kept finds it. */
     const int radius_count = radius_counts[i];
     float angles[LR_BOUNDARY_SORT_CAP];
+    float lowest = INFINITY, highest = -INFINITY;
     float2 centroid = (float2)(0.0f);
     float distance_sum = 0.0f;
     float2 q;
@@ -101,17 +102,16 @@ __kernel void boundary_detection(__global const float* positions, const int stri
         distance_sum += sqrt(lr_dot2(q, q));
         if (used < LR_BOUNDARY_SORT_CAP) {
             const float angle = lr_atan2(q.y, q.x);
-            int slot = used;
-            for (; slot > 0 && angles[slot - 1] > angle; --slot) angles[slot] = angles[slot - 1];
-            angles[slot] = angle;
+            angles[used] = angle;
+            lowest = fmin(lowest, angle);
+            highest = fmax(highest, angle);
         }
         ++used;
     }
 
-    float gap = kTwoPi;
+    float gap = LR_TWO_PI;
     if (used >= 2 && used <= LR_BOUNDARY_SORT_CAP) {
-        gap = angles[0] + kTwoPi - angles[used - 1];
-        for (int m = 1; m < used; ++m) gap = fmax(gap, angles[m] - angles[m - 1]);
+        gap = largest_gap_of(angles, used, lowest, highest);
     } else if (used > LR_BOUNDARY_SORT_CAP) {
         gap = largest_gap_unsorted(positions, stride, i, row, row_length, used, f);
     }
