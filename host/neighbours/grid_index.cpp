@@ -54,6 +54,56 @@ bool extent_fits(const Extent& e, double cell) {
     return std::isfinite(columns) && std::isfinite(rows) && columns * rows < kMaxCells;
 }
 
+// Sorts keys[0, count) ascending: (the squared distance rounded to float, the sorted slot), with
+// every distance at most radius_sq. In a cloud of even density the squared distances of the
+// points in a disc are spread evenly over [0, radius_sq] (the disc's area grows with d^2), so
+// `count` buckets of equal width in d^2 hold about one key each: a counting pass puts the keys in
+// bucket order (the bucket grows with the key's float), and an insertion sort then moves each
+// only within its bucket. About linear, where a comparison sort took half the query's time. A
+// bucket crowded by an uneven cloud (a dense cluster near the query) sends the query to
+// std::sort instead, so the worst case stays n log n.
+void sort_distance_keys(std::uint64_t* keys, std::size_t count, double radius_sq) {
+    constexpr std::uint32_t kCrowdedBucket = 16;
+    const auto insertion_sort = [&] {
+        for (std::size_t k = 1; k < count; ++k) {
+            const std::uint64_t key = keys[k];
+            std::size_t at = k;
+            for (; at > 0 && keys[at - 1] > key; --at) keys[at] = keys[at - 1];
+            keys[at] = key;
+        }
+    };
+    if (count <= kCrowdedBucket) {
+        insertion_sort();
+        return;
+    }
+    const double scale =
+        static_cast<double>(count) / static_cast<double>(static_cast<float>(radius_sq));
+    const auto bucket_of = [&](std::uint64_t key) {
+        float value = 0.0f;
+        const auto bits = static_cast<std::uint32_t>(key >> 32);
+        std::memcpy(&value, &bits, sizeof value);
+        return std::min(static_cast<std::size_t>(static_cast<double>(value) * scale), count - 1);
+    };
+    thread_local std::vector<std::uint32_t> bucket_start;
+    thread_local std::vector<std::uint64_t> bucketed;
+    bucket_start.assign(count + 1, 0);
+    std::uint32_t crowded = 0;
+    if (std::isfinite(scale)) {
+        for (std::size_t k = 0; k < count; ++k) {
+            crowded = std::max(crowded, ++bucket_start[bucket_of(keys[k]) + 1]);
+        }
+    }
+    if (!std::isfinite(scale) || crowded > kCrowdedBucket) {
+        std::sort(keys, keys + count);
+        return;
+    }
+    std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+    bucketed.resize(count);
+    for (std::size_t k = 0; k < count; ++k) bucketed[bucket_start[bucket_of(keys[k])]++] = keys[k];
+    std::copy(bucketed.begin(), bucketed.end(), keys);
+    insertion_sort();
+}
+
 }  // namespace
 
 bool GridIndex::fits(const std::vector<Eigen::Vector3d>& points, double max_radius) {
@@ -216,8 +266,9 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
     const double radius_sq = radius * radius;
     std::size_t candidates = 0;
     for (std::size_t r = 0; r < rows; ++r) candidates += spans[r].second - spans[r].first;
-    // Sorted as 64-bit keys, (the squared distance rounded to float, the sorted slot): integer
-    // compares and 8-byte moves, twice as fast as sorting the (distance, index) pairs. Rounding
+    // Sorted as 64-bit keys, (the squared distance rounded to float, the sorted slot), by
+    // distance buckets (sort_distance_keys): integer compares and 8-byte moves, faster than
+    // ordering the (distance, index) pairs themselves. Rounding
     // to float keeps the order of unequal keys (it is monotonic), so only keys that tie in their
     // float part can be out of (distance, index) order, and the insertion pass below puts them
     // right. Every candidate is written and the count advanced only for those inside: no
@@ -235,7 +286,7 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
             count += distance_sq <= radius_sq ? 1 : 0;
         }
     }
-    std::sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(count));
+    sort_distance_keys(keys.data(), count, radius_sq);
     out.resize(count);
     for (std::size_t k = 0; k < count; ++k) {
         const auto s = static_cast<std::uint32_t>(keys[k] & 0xffffffffu);

@@ -50,6 +50,23 @@ std::vector<Cloud> clouds() {
     for (const auto& p : random.points) utm.points.push_back(p + Eigen::Vector3d(5e5, 4e6, 300));
     utm.points.push_back({5e5 + 2e4, 4e6, 300});
     out.push_back(utm);
+    // Rows longer than the grid's insertion-sort cutoff (16): a bucket pass by distance orders
+    // those of an even roof; a clump of points within a millimetre crowds one bucket and sends
+    // the queries near it to a comparison sort.
+    Cloud roof{"even roof, about 50 neighbours a row", {}, 1.0};
+    std::uniform_real_distribution<double> jitter(-0.1, 0.1);
+    for (int x = 0; x < 40; ++x) {
+        for (int y = 0; y < 40; ++y) {
+            roof.points.push_back({0.25 * x + jitter(rng), 0.25 * y + jitter(rng), jitter(rng)});
+        }
+    }
+    out.push_back(roof);
+    Cloud clump{"a clump among even points", roof.points, 1.0};
+    std::uniform_real_distribution<double> millimetre(-1e-3, 1e-3);
+    for (int k = 0; k < 300; ++k) {
+        clump.points.push_back({5.0 + millimetre(rng), 5.0 + millimetre(rng), millimetre(rng)});
+    }
+    out.push_back(clump);
     return out;
 }
 
