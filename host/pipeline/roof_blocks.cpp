@@ -4,8 +4,12 @@
 // fewer).
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 
+#include "core/parallel.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/stages.hpp"
@@ -15,26 +19,38 @@
 namespace lidar_refine {
 namespace {
 
-class DisjointSets {
+// Union-find that threads can share: roots only ever link to a smaller index, by compare and
+// swap, so no cycle can form and a lost race retries from the new roots. The sets it ends with
+// are the graph's connected components whatever the order of the unions, and the labels are
+// drawn from those (by their smallest point), so the schedule never shows in the output.
+class ConcurrentDisjointSets {
   public:
-    explicit DisjointSets(std::size_t n) : parent_(n) {
-        std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+    explicit ConcurrentDisjointSets(std::size_t n) : parent_(n) {
+        for (std::size_t i = 0; i < n; ++i) parent_[i].store(static_cast<std::uint32_t>(i));
     }
-    std::size_t find(std::size_t i) {
-        while (parent_[i] != i) {
-            parent_[i] = parent_[parent_[i]];
-            i = parent_[i];
+    std::uint32_t find(std::uint32_t i) {
+        while (true) {
+            std::uint32_t p = parent_[i].load(std::memory_order_acquire);
+            if (p == i) return i;
+            const std::uint32_t grandparent = parent_[p].load(std::memory_order_acquire);
+            // Path halving; a failed exchange only means another thread shortened it first.
+            if (grandparent != p) parent_[i].compare_exchange_weak(p, grandparent);
+            i = grandparent;
         }
-        return i;
     }
-    void unite(std::size_t a, std::size_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    void unite(std::uint32_t a, std::uint32_t b) {
+        while (true) {
+            a = find(a);
+            b = find(b);
+            if (a == b) return;
+            if (a < b) std::swap(a, b);
+            std::uint32_t expected = a;
+            if (parent_[a].compare_exchange_strong(expected, b)) return;
+        }
     }
 
   private:
-    std::vector<std::size_t> parent_;
+    std::vector<std::atomic<std::uint32_t>> parent_;
 };
 
 // Whether p and q lie within h of each other in z, or each within h of the other's tangent
@@ -83,29 +99,36 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
         throw InputError("roof_blocks: neighbour lists for " + std::to_string(lists.point_count()) +
                          " points, the cloud has " + std::to_string(n));
     }
-    DisjointSets sets(n);
+    if (n >= std::numeric_limits<std::uint32_t>::max()) {
+        throw InputError("roof_blocks: too many points for 32-bit indices");
+    }
+    ConcurrentDisjointSets sets(n);
     const double r_sq = params.radius * params.radius;
     const auto minimum = static_cast<std::size_t>(params.min_neighbours);
-    std::vector<std::size_t> kept;
-    for (std::size_t i = 0; i < n; ++i) {
-        // The neighbourhood boundary detection uses: every kept candidate within r, or the
-        // `minimum` nearest kept ones (candidates are sorted by distance).
-        kept.clear();
-        std::size_t within_radius = 0;
-        for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
-            const auto k = static_cast<std::size_t>(*j);
-            if (k == i || !same_surface(cloud, i, k, params.height_tolerance)) continue;
-            kept.push_back(k);
-            if ((cloud.positions[k] - cloud.positions[i]).squaredNorm() <= r_sq)
-                within_radius = kept.size();
+    parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
+        std::vector<std::uint32_t> kept;
+        for (std::size_t i = begin; i < end; ++i) {
+            // The neighbourhood boundary detection uses: every kept candidate within r, or the
+            // `minimum` nearest kept ones (candidates are sorted by distance).
+            kept.clear();
+            std::size_t within_radius = 0;
+            for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
+                const auto k = static_cast<std::size_t>(*j);
+                if (k == i || !same_surface(cloud, i, k, params.height_tolerance)) continue;
+                kept.push_back(static_cast<std::uint32_t>(k));
+                if ((cloud.positions[k] - cloud.positions[i]).squaredNorm() <= r_sq)
+                    within_radius = kept.size();
+            }
+            const std::size_t used = std::max(within_radius, std::min(minimum, kept.size()));
+            for (std::size_t u = 0; u < used; ++u) {
+                sets.unite(static_cast<std::uint32_t>(i), kept[u]);
+            }
         }
-        const std::size_t used = std::max(within_radius, std::min(minimum, kept.size()));
-        for (std::size_t u = 0; u < used; ++u) sets.unite(i, kept[u]);
-    }
+    });
     // Number blocks by their lexicographically smallest point, so labels survive reordering.
     std::vector<std::size_t> representative(n, n);
     for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t root = sets.find(i);
+        const std::size_t root = sets.find(static_cast<std::uint32_t>(i));
         std::size_t& best = representative[root];
         if (best == n || position_less(cloud.positions[i], i, cloud.positions[best], best))
             best = i;
@@ -122,7 +145,9 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
     for (std::size_t l = 0; l < roots.size(); ++l)
         label_of_root[roots[l]] = static_cast<std::int32_t>(l);
     cloud.roof_blocks.resize(n);
-    for (std::size_t i = 0; i < n; ++i) cloud.roof_blocks[i] = label_of_root[sets.find(i)];
+    for (std::size_t i = 0; i < n; ++i) {
+        cloud.roof_blocks[i] = label_of_root[sets.find(static_cast<std::uint32_t>(i))];
+    }
     return roots.size();
 }
 

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <set>
+#include <string>
 
+#include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/refine.hpp"
 #include "support/reference_fixtures.hpp"
@@ -76,6 +79,37 @@ TEST(RoofBlocksTest, LabelsDoNotDependOnPointOrder) {
     for (std::size_t i = 0; i < perm.size(); ++i) {
         EXPECT_EQ(shuffled.roof_blocks[i], scene.cloud.roof_blocks[perm[i]]);
     }
+}
+
+// The unions run on every host thread at once: the blocks are the graph's components whatever
+// the order of the unions, so 1 thread and 8 (more than the cores: more interleaving) give the
+// same labels. A city tile: ground and buildings, their blocks joined from every chunk.
+TEST(RoofBlocksTest, LabelsDoNotDependOnTheThreadCount) {
+    SceneOptions options;
+    options.seed = 3;
+    options.holes = 5;
+    options.target_points = 30000;
+    SyntheticScene scene = make_scene("tile", options);
+    PointCloud one_thread = scene.cloud;
+    std::size_t count = 0;
+    {
+        ScopedHostThreadLimit single(1);
+        count = blocks_with_normals(one_thread, scene.nominal_spacing);
+    }
+    const char* configured = std::getenv("LIDAR_REFINE_THREADS");
+    const std::string restore = configured ? configured : "";
+    ::setenv("LIDAR_REFINE_THREADS", "8", 1);
+    for (int round = 0; round < 3; ++round) {
+        PointCloud many_threads = scene.cloud;
+        EXPECT_EQ(blocks_with_normals(many_threads, scene.nominal_spacing), count);
+        EXPECT_EQ(many_threads.roof_blocks, one_thread.roof_blocks) << "round " << round;
+    }
+    if (configured) {
+        ::setenv("LIDAR_REFINE_THREADS", restore.c_str(), 1);
+    } else {
+        ::unsetenv("LIDAR_REFINE_THREADS");
+    }
+    EXPECT_GE(count, 3u);
 }
 
 // The paper's Fig. 3 building: the flat block (z = 6) and the wedge whose eave (z = 10) sits
