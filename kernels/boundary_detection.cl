@@ -111,7 +111,8 @@ __kernel void boundary_detection(__global const float* positions, const int stri
 
     float gap = LR_TWO_PI;
     if (used >= 2 && used <= LR_BOUNDARY_SORT_CAP) {
-        gap = largest_gap_of(angles, used, lowest, highest);
+        float bucket_min[LR_BOUNDARY_SORT_CAP], bucket_max[LR_BOUNDARY_SORT_CAP];
+        gap = largest_gap_of(angles, used, lowest, highest, bucket_min, bucket_max);
     } else if (used > LR_BOUNDARY_SORT_CAP) {
         gap = largest_gap_unsorted(positions, stride, i, row, row_length, used, f);
     }

@@ -1,8 +1,8 @@
-// kernels/largest_gap.clh (the boundary kernel's largest angular gap, found by buckets) against
-// the sort-and-scan it replaces, computed here in float from the same angles: equal bit for bit
-// on random sets of every size it takes and on the sets that stress buckets (duplicates, equal
-// angles, ties of a regular fan, clusters, ranges too small for a finite bucket scale, the
-// extremes of (-pi, pi]).
+// kernels/largest_gap.clh (the largest angular gap of the boundary kernel and the feature
+// detector, found by buckets) against the sort-and-scan it replaces, computed here in float from
+// the same angles: equal bit for bit on random sets of every size the boundary kernel keeps and
+// on the sets that stress buckets (one angle, duplicates, equal angles, ties of a regular fan,
+// clusters, ranges too small for a finite bucket scale, the extremes of (-pi, pi]).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,7 +53,8 @@ const char* const kGapKernel =
     "        lowest = fmin(lowest, set[m]);\n"
     "        highest = fmax(highest, set[m]);\n"
     "    }\n"
-    "    out[s] = largest_gap_of(set, n, lowest, highest);\n"
+    "    float bucket_min[LR_BOUNDARY_SORT_CAP], bucket_max[LR_BOUNDARY_SORT_CAP];\n"
+    "    out[s] = largest_gap_of(set, n, lowest, highest, bucket_min, bucket_max);\n"
     "}\n";
 
 std::vector<float> device_gaps(const std::vector<std::vector<float>>& sets) {
@@ -121,6 +122,7 @@ std::vector<std::vector<float>> hard_sets() {
     // The extremes of the range and neighbours of zero.
     sets.push_back({kPi, -kPi + 1e-6f, 0.0f});
     sets.push_back({kPi, std::nextafter(kPi, 0.0f)});
+    sets.push_back({0.5f});
     sets.push_back({-0.0f, 0.0f, 1e-45f, -1e-45f});
     return sets;
 }
