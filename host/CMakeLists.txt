@@ -63,6 +63,7 @@ set(opencl_sources
     opencl/runtime/point_field.cpp
     opencl/runtime/program_binary_cache.cpp
     opencl/runtime/session.cpp
+    opencl/runtime/sliced_rows.cpp
     opencl/runtime/transfer.cpp
     opencl/runtime/workspace.cpp)
 set(kernel_files

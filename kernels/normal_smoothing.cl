@@ -1,35 +1,77 @@
 /* normal_smoothing: one Jacobi pass of bilateral normal smoothing (algorithm.md 2.1, paper Eq. 4).
  *
- * n'_p = normalise(sum_i w_i n_i) over CSR row p (N_r(p), which includes p), with n_i flipped
- * when <n_p, n_i> < 0 and w_i = f(|p_i - p|) g(1 - |<n_p, n_i>|). A sum that vanishes keeps n_p.
+ * n'_p = normalise(sum_i w_i n_i) over row p (N_r(p), which includes p), with n_i flipped when
+ * <n_p, n_i> < 0 and w_i = f(|p_i - p|) g(1 - |<n_p, n_i>|). A sum that vanishes keeps n_p.
  * Reads normals_in, writes normals_out (Jacobi, D6).
  *
- * NDRange: 1D, one work-item per point; global size >= count, extra work-items return.
+ * Rows in slices of the work-group size (host/opencl/runtime/sliced_rows.hpp): every work-item
+ * of a group loops over the group's width, entries past its own row's length masked out of the
+ * sum by a select (the sum is the CSR row's, operation for operation), and no work-item returns
+ * before the barrier: with a trip count shared by the group and a barrier, PoCL runs the group's
+ * work-items in vector lanes (docs/performance.md, "Sliced rows"). Components are scalars in the
+ * loop: float3 values keep PoCL's vectoriser out.
+ *
+ * NDRange: 1D, local size = the slice, global size = the sliced rows (a multiple of it); work-items
+ * past count read the last point and write nothing.
  * Buffers (stride >= count, see common.clh):
  *   positions float[6 * stride] hi/lo positions, metres
  *   normals_in, normals_out float[3 * stride] unit normals
- *   offsets int[count + 1], indices int[offsets[count]]: CSR rows
+ *   lengths, slice_start, slice_width, indices: the sliced rows
  * Scalars: inv_sigma_f_sq = 1 / sigma_f^2 (1/m^2), inv_g_scale = 1 / (1 - cos sigma_g).
  */
 #include "common.clh"
 
 __kernel void normal_smoothing(__global const float* positions, const int stride, const int count,
-                               __global const float* normals_in, __global const int* offsets,
+                               __global const float* normals_in, __global const int* lengths,
+                               __global const int* slice_start, __global const int* slice_width,
                                __global const int* indices, const float inv_sigma_f_sq,
                                const float inv_g_scale, __global float* normals_out) {
-    const int i = (int)get_global_id(0);
-    if (i >= count) return;
-    const float3 n_p = lr_load3(normals_in, stride, i);
-    float3 sum = (float3)(0.0f);
-    for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
-        const int j = indices[k];
-        const float3 n_j = lr_load3(normals_in, stride, j);
-        const float3 d = lr_offset(positions, stride, i, j);
-        const float cosine = lr_dot3(n_p, n_j);
-        const float w =
-            lr_bilateral_weight(lr_dot3(d, d), inv_sigma_f_sq, 1.0f - fabs(cosine), inv_g_scale);
-        sum += (cosine < 0.0f ? -w : w) * n_j;
+    const int item = (int)get_global_id(0);
+    /* PoCL's loop interchange needs a barrier to put the work-item loop inside the row loop. */
+    barrier(CLK_GLOBAL_MEM_FENCE);
+    const int i = min(item, count - 1);
+    const int slice = (int)get_local_size(0);
+    const int width = slice_width[get_group_id(0)];
+    __global const int* row = indices + slice_start[get_group_id(0)] + (int)get_local_id(0);
+    const int length = lengths[item];
+    const float npx = normals_in[i], npy = normals_in[stride + i], npz = normals_in[2 * stride + i];
+    const float xh = positions[i], yh = positions[stride + i], zh = positions[2 * stride + i];
+    const float xl = positions[3 * stride + i], yl = positions[4 * stride + i],
+                zl = positions[5 * stride + i];
+    float sx = 0.0f, sy = 0.0f, sz = 0.0f;
+    for (int k = 0; k < width; ++k) {
+        const int j = row[k * slice];
+        const float njx = normals_in[j], njy = normals_in[stride + j],
+                    njz = normals_in[2 * stride + j];
+        /* lr_offset's (hi_j - hi_i) + (lo_j - lo_i), component by component */
+        const float dx = (positions[j] - xh) + (positions[3 * stride + j] - xl);
+        const float dy = (positions[stride + j] - yh) + (positions[4 * stride + j] - yl);
+        const float dz = (positions[2 * stride + j] - zh) + (positions[5 * stride + j] - zl);
+        const float cosine = npx * njx + npy * njy + npz * njz;
+        const float w = lr_bilateral_weight(dx * dx + dy * dy + dz * dz, inv_sigma_f_sq,
+                                            1.0f - fabs(cosine), inv_g_scale);
+        const float signed_w = cosine < 0.0f ? -w : w;
+        /* The terms first, then the selects: an expression inside a select can become a
+         * branch, which PoCL does not vectorise. */
+        const float tx = signed_w * njx, ty = signed_w * njy, tz = signed_w * njz;
+        const bool live = k < length;
+        sx = live ? sx + tx : sx;
+        sy = live ? sy + ty : sy;
+        sz = live ? sz + tz : sz;
     }
-    const float3 n = lr_normalise3_or_zero(sum);
-    lr_store3(normals_out, stride, i, lr_dot3(n, n) > 0.0f ? n : n_p);
+    /* lr_normalise3_or_zero, then n_p where the sum vanished, in scalars: a float3 here keeps
+     * PoCL's vectoriser out of the whole kernel. */
+    const float norm = sqrt(sx * sx + sy * sy + sz * sz);
+    const bool has_norm = norm > 1e-12f;
+    const float nx = has_norm ? sx / norm : 0.0f;
+    const float ny = has_norm ? sy / norm : 0.0f;
+    const float nz = has_norm ? sz / norm : 0.0f;
+    /* the reference keeps n_p where |n|^2 = 0, which for a finite sum is where the norm is not
+     * above 1e-12 (a normalised vector has a component of at least 1 / sqrt 3) */
+    const bool moved = has_norm;
+    if (item < count) {
+        normals_out[item] = moved ? nx : npx;
+        normals_out[stride + item] = moved ? ny : npy;
+        normals_out[2 * stride + item] = moved ? nz : npz;
+    }
 }

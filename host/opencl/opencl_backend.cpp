@@ -57,6 +57,14 @@ void OpenClBackend::upload_rows(cl_command_queue queue, const NeighbourLists& li
     upload_unless_resident(&lists, holder, [&] { upload_lists(queue, lists, count, what, slot); });
 }
 
+void OpenClBackend::upload_sliced_rows(cl_command_queue queue, const NeighbourLists& lists,
+                                       std::size_t count, const std::string& what,
+                                       DeviceSlicedLists& slot, const void*& holder) {
+    upload_unless_resident(&lists, holder, [&] {
+        upload_sliced_lists(queue, lists, count, session_.work_group_size(), what, slot);
+    });
+}
+
 void OpenClBackend::upload_rows_releasing(cl_command_queue queue, NeighbourLists&& lists,
                                           std::size_t count, const std::string& what,
                                           DeviceLists& slot, const void*& holder) {

@@ -97,6 +97,7 @@ class OpenClBackend final : public ComputeBackend {
         const void* lists_a = nullptr;
         const void* lists_b = nullptr;
         const void* lists_c = nullptr;
+        const void* sliced_a = nullptr;
     };
 
     // Every pass starts so: the workspace sized for `positions` and the positions on the
@@ -108,6 +109,9 @@ class OpenClBackend final : public ComputeBackend {
                       PointField& field, const void*& holder);
     void upload_rows(cl_command_queue queue, const NeighbourLists& lists, std::size_t count,
                      const std::string& what, DeviceLists& slot, const void*& holder);
+    // upload_rows for the kernels that read rows in slices of the work-group size.
+    void upload_sliced_rows(cl_command_queue queue, const NeighbourLists& lists, std::size_t count,
+                            const std::string& what, DeviceSlicedLists& slot, const void*& holder);
     // upload_lists_releasing into `slot`, which then mirrors no host object (`holder` cleared).
     void upload_rows_releasing(cl_command_queue queue, NeighbourLists&& lists, std::size_t count,
                                const std::string& what, DeviceLists& slot, const void*& holder);

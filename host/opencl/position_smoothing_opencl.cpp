@@ -14,14 +14,14 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
     require_size("smooth_positions: normals", normals.size(), n);
     cl_command_queue queue = begin_pass(positions_in);
     upload_field(queue, normals, workspace_.vectors_a, holders_.vectors_a);
-    upload_rows(queue, neighbours, n, "smooth_positions: neighbour lists", workspace_.lists_a,
-                holders_.lists_a);
+    upload_sliced_rows(queue, neighbours, n, "smooth_positions: neighbour lists",
+                       workspace_.sliced_a, holders_.sliced_a);
     workspace_.floats_a.resize(queue, n);
     cl_kernel kernel = session_.kernel("position_smoothing");
     KernelArgs(kernel)
         .points(workspace_.positions, n)
         .field(workspace_.vectors_a)
-        .lists(workspace_.lists_a)
+        .sliced_lists(workspace_.sliced_a)
         .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .buffer(workspace_.floats_a);
     session_.enqueue(kernel, n);

@@ -32,6 +32,13 @@ KernelArgs& KernelArgs::lists(const DeviceLists& lists) {
     return buffer(lists.offsets).buffer(lists.indices);
 }
 
+KernelArgs& KernelArgs::sliced_lists(const DeviceSlicedLists& lists) {
+    return buffer(lists.lengths)
+        .buffer(lists.slice_start)
+        .buffer(lists.slice_width)
+        .buffer(lists.indices);
+}
+
 KernelArgs& KernelArgs::bilateral_weights(double sigma_f, double sigma_g_deg) {
     const double influence = 1.0 - std::cos(degrees_to_radians(sigma_g_deg));
     return value(static_cast<float>(1.0 / (sigma_f * sigma_f)))

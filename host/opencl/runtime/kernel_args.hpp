@@ -28,6 +28,8 @@ class KernelArgs {
     KernelArgs& points(const PointField& positions, std::size_t count);
     /// A CSR neighbour list: offsets, then indices.
     KernelArgs& lists(const DeviceLists& lists);
+    /// Neighbour rows in slices: lengths, slice starts, slice widths, then indices.
+    KernelArgs& sliced_lists(const DeviceSlicedLists& lists);
     /// The bilateral filter's weights as kernels/common.clh takes them: 1 / sigma_f^2 (sigma_f
     /// in metres) and 1 / (1 - cos sigma_g) (sigma_g in degrees).
     KernelArgs& bilateral_weights(double sigma_f, double sigma_g_deg);

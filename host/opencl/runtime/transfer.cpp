@@ -6,6 +6,7 @@
 #include "core/discard_pages.hpp"
 #include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
+#include "opencl/runtime/sliced_rows.hpp"
 
 namespace lidar_refine::opencl {
 
@@ -86,6 +87,17 @@ void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size
     check_lists(lists, point_count, what);
     out.offsets.upload(queue, lists.offsets);
     out.indices.upload(queue, lists.indices);
+}
+
+void upload_sliced_lists(cl_command_queue queue, const NeighbourLists& lists,
+                         std::size_t point_count, std::size_t slice, const std::string& what,
+                         DeviceSlicedLists& out) {
+    check_lists(lists, point_count, what);
+    const SlicedRows rows = slice_rows(lists, slice);
+    out.lengths.upload(queue, rows.lengths);
+    out.slice_start.upload(queue, rows.slice_start);
+    out.slice_width.upload(queue, rows.slice_width);
+    out.indices.upload(queue, rows.indices);
 }
 
 void upload_lists_releasing(cl_command_queue queue, NeighbourLists&& lists, std::size_t point_count,

@@ -41,10 +41,26 @@ struct DeviceLists {
     Buffer<cl_int> indices;
 };
 
+/// Neighbour rows in slices on the device (opencl/runtime/sliced_rows.hpp).
+struct DeviceSlicedLists {
+    explicit DeviceSlicedLists(cl_context context)
+        : lengths(context), slice_start(context), slice_width(context), indices(context) {}
+    Buffer<cl_int> lengths;
+    Buffer<cl_int> slice_start;
+    Buffer<cl_int> slice_width;
+    Buffer<cl_int> indices;
+};
+
 /// Checks that `lists` has one row per point, well-formed offsets and ids in [0, point_count)
 /// (InputError naming `what`, the row and the value otherwise), then uploads it.
 void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
                   const std::string& what, DeviceLists& out);
+
+/// The checks of upload_lists, then `lists` in slices of `slice` rows (the launches' work-group
+/// size) into `out`.
+void upload_sliced_lists(cl_command_queue queue, const NeighbourLists& lists,
+                         std::size_t point_count, std::size_t slice, const std::string& what,
+                         DeviceSlicedLists& out);
 
 /// upload_lists for lists the caller is done with: the ids go up in slices and each slice's host
 /// memory is handed back once it is on the device (core/discard_pages.hpp), so the host and the

@@ -13,6 +13,7 @@ Workspace::Workspace(cl_context context)
       lists_a(context),
       lists_b(context),
       lists_c(context),
+      sliced_a(context),
       ints_in(context),
       ints_out(context),
       floats_a(context),

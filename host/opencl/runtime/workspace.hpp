@@ -28,12 +28,13 @@ struct Workspace {
     PointField vectors_out;
     DeviceLists lists_a;
     DeviceLists lists_b;
-    DeviceLists lists_c;      ///< the interior follow-up's, so boundary smoothing's stay resident
-    Buffer<cl_int> ints_in;   ///< per-point int input
-    Buffer<cl_int> ints_out;  ///< per-point int output
-    Buffer<float> floats_a;   ///< per-point float output
-    Buffer<float> floats_b;   ///< per-point float output
-    Buffer<cl_uchar> flags;   ///< per-point flag output
+    DeviceLists lists_c;  ///< the interior follow-up's, so boundary smoothing's stay resident
+    DeviceSlicedLists sliced_a;  ///< the smoothing passes' rows, in slices
+    Buffer<cl_int> ints_in;      ///< per-point int input
+    Buffer<cl_int> ints_out;     ///< per-point int output
+    Buffer<float> floats_a;      ///< per-point float output
+    Buffer<float> floats_b;      ///< per-point float output
+    Buffer<cl_uchar> flags;      ///< per-point flag output
 };
 
 }  // namespace lidar_refine::opencl

@@ -1,0 +1,31 @@
+#pragma once
+// Neighbour rows laid out in slices, for the kernels that PoCL vectorises across work-items
+// (docs/performance.md, "Sliced rows"): the rows of one work-group side by side, entry k of every
+// row of the group in consecutive ints, each group as wide as its longest row. A loop over a
+// group's width then has the same trip count in every work-item, which a CSR row of its own
+// length does not, and PoCL's work-group loops turn it into vector code.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "neighbours/neighbours.hpp"
+
+namespace lidar_refine::opencl {
+
+struct SlicedRows {
+    std::size_t slice = 0;                  ///< rows per slice: the launch's work-group size
+    std::vector<std::int32_t> lengths;      ///< per row; 0 for the rows that pad the last slice
+    std::vector<std::int32_t> slice_start;  ///< per slice: where its entries begin in `indices`
+    std::vector<std::int32_t> slice_width;  ///< per slice: its longest row
+    /// Entry k of row `lane` of slice s at indices[slice_start[s] + k * slice + lane]; past a
+    /// row's length the row's own index (the last row's for padding rows), so that every read a
+    /// kernel makes stays in range.
+    std::vector<std::int32_t> indices;
+};
+
+/// The rows of `lists` (at least one) in slices of `slice` (> 0) rows. Throws InputError when the
+/// sliced entries exceed the int32 range.
+SlicedRows slice_rows(const NeighbourLists& lists, std::size_t slice);
+
+}  // namespace lidar_refine::opencl
