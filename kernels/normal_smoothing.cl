@@ -8,8 +8,8 @@
  * of a group loops over the group's width, entries past its own row's length masked out of the
  * sum by a select (the sum is the CSR row's, operation for operation), and no work-item returns
  * before the barrier: with a trip count shared by the group and a barrier, PoCL runs the group's
- * work-items in vector lanes (docs/performance.md, "Sliced rows"). Components are scalars in the
- * loop: float3 values keep PoCL's vectoriser out.
+ * work-items in vector lanes (docs/performance.md, "Smoothing kernels on rows in slices").
+ * Components are scalars in the loop and after it: a float3 value keeps PoCL's vectoriser out.
  *
  * NDRange: 1D, local size = the slice, global size = the sliced rows (a multiple of it); work-items
  * past count read the last point and write nothing.

@@ -53,34 +53,38 @@ std::string build_options(const Limits& limits, const ColourPassStage& stage) {
            " -DLR_MAX_INSERTED=" + std::to_string(std::max(stage.cap, 1));
 }
 
-// Writes one float component per slot at a time (`value(i, c)` of the point in slot_of[i]):
-// the host never holds more than one component of the slot fields.
+// Writes one float component per slot at a time (`value(i, c)` of the point in slot_of[i],
+// every other slot 0), straight into the mapped buffer: no host copy of the slot fields.
 template <class Value>
 void upload_components(cl_command_queue queue, DeviceBuffer& buffer, std::size_t stride,
                        int components, const std::vector<std::uint32_t>& slot_of,
                        const Value& value) {
     buffer.discard_and_resize(static_cast<std::size_t>(components) * stride);
-    std::vector<cl_float> component(stride);
     for (int c = 0; c < components; ++c) {
-        std::fill(component.begin(), component.end(), 0.0f);
-        parallel_for_each_point(slot_of.size(),
-                                [&](std::size_t i) { component[slot_of[i]] = value(i, c); });
-        buffer.write(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
+        buffer.write_mapped(queue, static_cast<std::size_t>(c) * stride, stride, [&](void* mapped) {
+            auto* component = static_cast<cl_float*>(mapped);
+            std::fill(component, component + stride, 0.0f);
+            parallel_for_each_point(slot_of.size(),
+                                    [&](std::size_t i) { component[slot_of[i]] = value(i, c); });
+        });
     }
 }
 
 // Reads the slot fields back one component at a time into `out` (one entry per slot of
-// `slots`): component c of a slot added to out[k][c % 3], so that hi and lo sum up.
+// `slots`), from the mapped buffer: component c of a slot added to out[k][c % 3], so that hi
+// and lo sum up.
 void download_components(cl_command_queue queue, const DeviceBuffer& buffer, std::size_t stride,
                          int components, const std::vector<std::size_t>& slots,
                          std::vector<Eigen::Vector3d>& out) {
     out.assign(slots.size(), Eigen::Vector3d::Zero());
-    std::vector<cl_float> component(stride);
     for (int c = 0; c < components; ++c) {
-        buffer.read(queue, component.data(), stride, static_cast<std::size_t>(c) * stride);
-        parallel_for_each_point(slots.size(), [&](std::size_t k) {
-            out[k][c % 3] += static_cast<double>(component[slots[k]]);
-        });
+        buffer.read_mapped(queue, static_cast<std::size_t>(c) * stride, stride,
+                           [&](const void* mapped) {
+                               const auto* component = static_cast<const cl_float*>(mapped);
+                               parallel_for_each_point(slots.size(), [&](std::size_t k) {
+                                   out[k][c % 3] += static_cast<double>(component[slots[k]]);
+                               });
+                           });
     }
 }
 

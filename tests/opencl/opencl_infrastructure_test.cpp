@@ -470,6 +470,50 @@ TEST(OpenClBuffers, FieldsKeepTheirPointsWhenGrowingByAppends) {
     EXPECT_EQ(field.download(session.queue()), expected);
 }
 
+// Fields written and read through mapped memory (the transfers of every pass) hold what the
+// copying upload and download hold: the same floats at the same places, after a growth too,
+// and appends after a mapped write keep it.
+TEST(OpenClBuffers, MappedWritesAndReadsMatchTheCopies) {
+    opencl::Session session{OpenClOptions{}};
+    opencl::PointField field(session.context(), 3);
+    for (const std::size_t count : {std::size_t{5}, std::size_t{3000}, std::size_t{0}}) {
+        SCOPED_TRACE(count);
+        field.write_mapped(session.queue(), count, [&](float* const* parts) {
+            for (std::size_t i = 0; i < count; ++i) {
+                for (int c = 0; c < 3; ++c) parts[c][i] = static_cast<float>(10 * i + c);
+            }
+        });
+        ASSERT_EQ(field.size(), count);
+        std::vector<float> expected(3 * count);
+        for (std::size_t i = 0; i < count; ++i) {
+            for (std::size_t c = 0; c < 3; ++c)
+                expected[c * count + i] = static_cast<float>(10 * i + c);
+        }
+        EXPECT_EQ(field.download(session.queue()), expected);
+        std::vector<float> read(3 * count, -1.0f);
+        field.read_mapped(session.queue(), [&](const float* const* parts) {
+            for (std::size_t i = 0; i < count; ++i) {
+                for (std::size_t c = 0; c < 3; ++c) read[c * count + i] = parts[c][i];
+            }
+        });
+        EXPECT_EQ(read, expected);
+    }
+    field.write_mapped(session.queue(), 2, [](float* const* parts) {
+        for (int c = 0; c < 3; ++c) {
+            parts[c][0] = static_cast<float>(c);
+            parts[c][1] = static_cast<float>(c + 3);
+        }
+    });
+    field.append(session.queue(), std::vector<float>(3 * 5000, 7.0f), 5000);
+    const std::vector<float> all = field.download(session.queue());
+    ASSERT_EQ(all.size(), 3u * 5002u);
+    for (std::size_t c = 0; c < 3; ++c) {
+        EXPECT_EQ(all[c * 5002], static_cast<float>(c));
+        EXPECT_EQ(all[c * 5002 + 1], static_cast<float>(c + 3));
+        EXPECT_EQ(all[c * 5002 + 2], 7.0f);
+    }
+}
+
 TEST(OpenClBackendInput, MalformedListsAndSizesAreInputErrors) {
     Backend& backend = testing::shared_opencl_backend();
     const std::vector<Eigen::Vector3d> positions{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

@@ -70,8 +70,11 @@ TEST(SlicedRows, EveryEntryLiesWhereTheKernelsReadIt) {
     }
 }
 
-TEST(SlicedRows, RefusesAnEmptyCloudOrSlice) {
-    EXPECT_THROW(slice_rows(NeighbourLists{}, 64), InvalidParameter);
+TEST(SlicedRows, NoRowsGiveNoSlicesAndASliceNeedsARow) {
+    const SlicedRows none = slice_rows(NeighbourLists{}, 64);
+    EXPECT_TRUE(none.lengths.empty());
+    EXPECT_TRUE(none.slice_width.empty());
+    EXPECT_TRUE(none.indices.empty());
     EXPECT_THROW(slice_rows(random_rows(10, 1), 0), InvalidParameter);
 }
 

@@ -72,4 +72,29 @@ void DeviceBuffer::read(cl_command_queue queue, void* data, std::size_t count,
           "clEnqueueReadBuffer");
 }
 
+void* DeviceBuffer::map_for_write(cl_command_queue queue, std::size_t offset, std::size_t count) {
+    cl_int code = CL_SUCCESS;
+    void* mapped = clEnqueueMapBuffer(queue, mem_.get(), CL_TRUE, CL_MAP_WRITE_INVALIDATE_REGION,
+                                      offset * element_size_, count * element_size_, 0, nullptr,
+                                      nullptr, &code);
+    check(code, "clEnqueueMapBuffer");
+    return mapped;
+}
+
+const void* DeviceBuffer::map_for_read(cl_command_queue queue, std::size_t offset,
+                                       std::size_t count) const {
+    cl_int code = CL_SUCCESS;
+    const void* mapped =
+        clEnqueueMapBuffer(queue, mem_.get(), CL_TRUE, CL_MAP_READ, offset * element_size_,
+                           count * element_size_, 0, nullptr, nullptr, &code);
+    check(code, "clEnqueueMapBuffer");
+    return mapped;
+}
+
+void DeviceBuffer::unmap(cl_command_queue queue, const void* mapped) const {
+    check(
+        clEnqueueUnmapMemObject(queue, mem_.get(), const_cast<void*>(mapped), 0, nullptr, nullptr),
+        "clEnqueueUnmapMemObject");
+}
+
 }  // namespace lidar_refine::opencl

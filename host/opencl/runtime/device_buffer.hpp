@@ -35,6 +35,42 @@ class DeviceBuffer {
     void write(cl_command_queue queue, const void* data, std::size_t count, std::size_t offset);
     /// Reads `count` elements at element `offset` into host memory (blocking).
     void read(cl_command_queue queue, void* data, std::size_t count, std::size_t offset) const;
+    /// Maps `count` (> 0) elements at element `offset` into host memory (blocking) for the host
+    /// to write, their old content discarded, or to read: on a CPU device the buffer's own
+    /// memory, so no staging copy is made. unmap() hands it back before a kernel uses it.
+    void* map_for_write(cl_command_queue queue, std::size_t offset, std::size_t count);
+    const void* map_for_read(cl_command_queue queue, std::size_t offset, std::size_t count) const;
+    void unmap(cl_command_queue queue, const void* mapped) const;
+    /// Calls `body(mapped)` on `count` elements at `offset` mapped for writing (map_for_write),
+    /// then unmaps them, also when `body` throws.
+    template <class Body>
+    void write_mapped(cl_command_queue queue, std::size_t offset, std::size_t count,
+                      const Body& body) {
+        if (count == 0) return;
+        void* mapped = map_for_write(queue, offset, count);
+        try {
+            body(mapped);
+        } catch (...) {
+            clEnqueueUnmapMemObject(queue, mem_.get(), mapped, 0, nullptr, nullptr);
+            throw;
+        }
+        unmap(queue, mapped);
+    }
+    /// The same for reading (map_for_read).
+    template <class Body>
+    void read_mapped(cl_command_queue queue, std::size_t offset, std::size_t count,
+                     const Body& body) const {
+        if (count == 0) return;
+        const void* mapped = map_for_read(queue, offset, count);
+        try {
+            body(mapped);
+        } catch (...) {
+            clEnqueueUnmapMemObject(queue, mem_.get(), const_cast<void*>(mapped), 0, nullptr,
+                                    nullptr);
+            throw;
+        }
+        unmap(queue, mapped);
+    }
 
   private:
     cl_context context_;

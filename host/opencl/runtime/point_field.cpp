@@ -74,4 +74,40 @@ std::vector<float> PointField::download(cl_command_queue queue) const {
     return soa;
 }
 
+PointField::Mapped::Mapped(const PointField& field_, cl_command_queue queue_, std::size_t count,
+                           bool write)
+    : field(field_), queue(queue_) {
+    // Only write_mapped, a non-const member, asks to write.
+    auto& buffer = const_cast<Buffer<float>&>(field.buffer_);
+    try {
+        for (int c = 0; c < field.components_; ++c) {
+            const std::size_t offset = static_cast<std::size_t>(c) * field.capacity_;
+            parts.push_back(write ? static_cast<float*>(buffer.map_for_write(queue, offset, count))
+                                  : const_cast<float*>(static_cast<const float*>(
+                                        buffer.map_for_read(queue, offset, count))));
+        }
+    } catch (...) {
+        release_unchecked();
+        throw;
+    }
+}
+
+void PointField::Mapped::release_unchecked() {
+    for (float* part : parts) {
+        clEnqueueUnmapMemObject(queue, field.buffer_.get(), part, 0, nullptr, nullptr);
+    }
+    parts.clear();
+}
+
+void PointField::Mapped::unmap() {
+    // One at a time, so that parts a failed unmap leaves are still released by the destructor.
+    while (!parts.empty()) {
+        float* part = parts.back();
+        parts.pop_back();
+        field.buffer_.unmap(queue, part);
+    }
+}
+
+PointField::Mapped::~Mapped() { release_unchecked(); }
+
 }  // namespace lidar_refine::opencl

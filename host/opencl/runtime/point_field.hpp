@@ -34,8 +34,42 @@ class PointField {
     void append(cl_command_queue queue, const std::vector<float>& soa, std::size_t count);
     /// The content, component-major: components() * size() floats.
     std::vector<float> download(cl_command_queue queue) const;
+    /// Replaces the content with what `fill(parts)` writes: parts[c][i] is component c of point
+    /// i, for `count` points, mapped in the device's memory (no staging copy on a CPU device).
+    template <class Fill>
+    void write_mapped(cl_command_queue queue, std::size_t count, const Fill& fill) {
+        size_ = 0;
+        resize(queue, count);
+        if (count == 0) return;
+        Mapped parts(*this, queue, count, true);
+        fill(static_cast<float* const*>(parts.parts.data()));
+        parts.unmap();
+    }
+    /// Calls `read(parts)` with parts[c][i] component c of point i, for the size() points, mapped
+    /// from the device's memory.
+    template <class Read>
+    void read_mapped(cl_command_queue queue, const Read& read) const {
+        if (size_ == 0) return;
+        Mapped parts(*this, queue, size_, false);
+        read(static_cast<const float* const*>(parts.parts.data()));
+        parts.unmap();
+    }
 
   private:
+    // Every component's first `count` floats mapped; unmapped by unmap(), or on destruction
+    // (an exception on the way) without checking.
+    struct Mapped {
+        Mapped(const PointField& field, cl_command_queue queue, std::size_t count, bool write);
+        ~Mapped();
+        Mapped(const Mapped&) = delete;
+        Mapped& operator=(const Mapped&) = delete;
+        void unmap();
+        void release_unchecked();
+        const PointField& field;
+        cl_command_queue queue;
+        std::vector<float*> parts;
+    };
+
     int components_;
     std::size_t size_ = 0;
     std::size_t capacity_ = 1;

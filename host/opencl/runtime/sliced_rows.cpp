@@ -11,12 +11,11 @@ namespace lidar_refine::opencl {
 
 SlicedRows slice_rows(const NeighbourLists& lists, std::size_t slice) {
     const std::size_t rows = lists.point_count();
-    if (rows == 0 || slice == 0) {
-        throw InvalidParameter("opencl: sliced rows need at least one row and one row per slice");
-    }
-    const std::size_t slices = (rows + slice - 1) / slice;
+    if (slice == 0) throw InvalidParameter("opencl: sliced rows need at least one row per slice");
     SlicedRows out;
     out.slice = slice;
+    if (rows == 0) return out;
+    const std::size_t slices = (rows + slice - 1) / slice;
     out.lengths.assign(slices * slice, 0);
     out.slice_start.assign(slices, 0);
     out.slice_width.assign(slices, 0);

@@ -1,9 +1,9 @@
 #pragma once
 // Neighbour rows laid out in slices, for the kernels that PoCL vectorises across work-items
-// (docs/performance.md, "Sliced rows"): the rows of one work-group side by side, entry k of every
-// row of the group in consecutive ints, each group as wide as its longest row. A loop over a
-// group's width then has the same trip count in every work-item, which a CSR row of its own
-// length does not, and PoCL's work-group loops turn it into vector code.
+// (docs/performance.md, "Smoothing kernels on rows in slices"): the rows of one work-group side by
+// side, entry k of every row of the group in consecutive ints, each group as wide as its longest
+// row. A loop over a group's width then has the same trip count in every work-item, which a CSR row
+// of its own length does not, and PoCL's work-group loops turn it into vector code.
 
 #include <cstddef>
 #include <cstdint>
@@ -24,8 +24,8 @@ struct SlicedRows {
     std::vector<std::int32_t> indices;
 };
 
-/// The rows of `lists` (at least one) in slices of `slice` (> 0) rows. Throws InputError when the
-/// sliced entries exceed the int32 range.
+/// The rows of `lists` in slices of `slice` rows (no slice for no rows). Throws InvalidParameter
+/// for a slice of 0 rows, InputError when the sliced entries exceed the int32 range.
 SlicedRows slice_rows(const NeighbourLists& lists, std::size_t slice);
 
 }  // namespace lidar_refine::opencl

@@ -13,37 +13,39 @@ namespace lidar_refine::opencl {
 void upload_positions(cl_command_queue queue, const std::vector<Eigen::Vector3d>& positions,
                       PointField& field) {
     const std::size_t n = positions.size();
-    std::vector<float> soa(6 * n);
-    parallel_for_each_point(n, [&](std::size_t i) {
-        for (std::size_t c = 0; c < 3; ++c) {
-            const double value = positions[i][static_cast<Eigen::Index>(c)];
-            const auto hi = static_cast<float>(value);
-            soa[c * n + i] = hi;
-            soa[(c + 3) * n + i] = static_cast<float>(value - static_cast<double>(hi));
-        }
+    field.write_mapped(queue, n, [&](float* const* parts) {
+        parallel_for_each_point(n, [&](std::size_t i) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                const double value = positions[i][static_cast<Eigen::Index>(c)];
+                const auto hi = static_cast<float>(value);
+                parts[c][i] = hi;
+                parts[c + 3][i] = static_cast<float>(value - static_cast<double>(hi));
+            }
+        });
     });
-    field.upload(queue, soa, n);
 }
 
 void upload_vectors(cl_command_queue queue, const std::vector<Eigen::Vector3d>& vectors,
                     PointField& field) {
     const std::size_t n = vectors.size();
-    std::vector<float> soa(3 * n);
-    parallel_for_each_point(n, [&](std::size_t i) {
-        for (std::size_t c = 0; c < 3; ++c) {
-            soa[c * n + i] = static_cast<float>(vectors[i][static_cast<Eigen::Index>(c)]);
-        }
+    field.write_mapped(queue, n, [&](float* const* parts) {
+        parallel_for_each_point(n, [&](std::size_t i) {
+            for (std::size_t c = 0; c < 3; ++c) {
+                parts[c][i] = static_cast<float>(vectors[i][static_cast<Eigen::Index>(c)]);
+            }
+        });
     });
-    field.upload(queue, soa, n);
 }
 
 void download_vectors(cl_command_queue queue, const PointField& field,
                       std::vector<Eigen::Vector3d>& out) {
     const std::size_t n = field.size();
-    const std::vector<float> soa = field.download(queue);
     out.resize(n);
-    parallel_for_each_point(
-        n, [&](std::size_t i) { out[i] = Eigen::Vector3d(soa[i], soa[n + i], soa[2 * n + i]); });
+    field.read_mapped(queue, [&](const float* const* parts) {
+        parallel_for_each_point(n, [&](std::size_t i) {
+            out[i] = Eigen::Vector3d(parts[0][i], parts[1][i], parts[2][i]);
+        });
+    });
 }
 
 namespace {
