@@ -72,7 +72,7 @@ set(kernel_files
     interior_upsampling.cl boundary_upsampling.cl feature_detection.cl surface_enhancing.cl
     line_enhancing.cl colour_pass.clh surface_fill.clh line_fill.clh feature_detector.clh
     normal_estimation.cl normal_smoothing.cl position_smoothing.cl common.clh eigen3.clh
-    largest_gap.clh
+    largest_gap.clh sliced_rows.clh
     shared_types.h)
 list(TRANSFORM kernel_files PREPEND "${PROJECT_SOURCE_DIR}/kernels/")
 

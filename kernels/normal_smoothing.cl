@@ -19,7 +19,7 @@
  *   lengths, slice_start, slice_width, indices: the sliced rows
  * Scalars: inv_sigma_f_sq = 1 / sigma_f^2 (1/m^2), inv_g_scale = 1 / (1 - cos sigma_g).
  */
-#include "common.clh"
+#include "sliced_rows.clh"
 
 __kernel void normal_smoothing(__global const float* positions, const int stride, const int count,
                                __global const float* normals_in, __global const int* lengths,
@@ -29,24 +29,17 @@ __kernel void normal_smoothing(__global const float* positions, const int stride
     const int item = (int)get_global_id(0);
     /* PoCL's loop interchange needs a barrier to put the work-item loop inside the row loop. */
     barrier(CLK_GLOBAL_MEM_FENCE);
-    const int i = min(item, count - 1);
-    const int slice = (int)get_local_size(0);
-    const int width = slice_width[get_group_id(0)];
-    __global const int* row = indices + slice_start[get_group_id(0)] + (int)get_local_id(0);
-    const int length = lengths[item];
+    const SlicedRow r = lr_sliced_row(lengths, slice_start, slice_width, indices, count);
+    const int i = r.point;
     const float npx = normals_in[i], npy = normals_in[stride + i], npz = normals_in[2 * stride + i];
-    const float xh = positions[i], yh = positions[stride + i], zh = positions[2 * stride + i];
-    const float xl = positions[3 * stride + i], yl = positions[4 * stride + i],
-                zl = positions[5 * stride + i];
+    const ScalarPosition p = lr_scalar_position(positions, stride, i);
     float sx = 0.0f, sy = 0.0f, sz = 0.0f;
-    for (int k = 0; k < width; ++k) {
-        const int j = row[k * slice];
+    for (int k = 0; k < r.width; ++k) {
+        const int j = r.row[k * r.slice];
         const float njx = normals_in[j], njy = normals_in[stride + j],
                     njz = normals_in[2 * stride + j];
-        /* lr_offset's (hi_j - hi_i) + (lo_j - lo_i), component by component */
-        const float dx = (positions[j] - xh) + (positions[3 * stride + j] - xl);
-        const float dy = (positions[stride + j] - yh) + (positions[4 * stride + j] - yl);
-        const float dz = (positions[2 * stride + j] - zh) + (positions[5 * stride + j] - zl);
+        float dx, dy, dz;
+        lr_scalar_offset(positions, stride, p, j, &dx, &dy, &dz);
         const float cosine = npx * njx + npy * njy + npz * njz;
         const float w = lr_bilateral_weight(dx * dx + dy * dy + dz * dz, inv_sigma_f_sq,
                                             1.0f - fabs(cosine), inv_g_scale);
@@ -54,7 +47,7 @@ __kernel void normal_smoothing(__global const float* positions, const int stride
         /* The terms first, then the selects: an expression inside a select can become a
          * branch, which PoCL does not vectorise. */
         const float tx = signed_w * njx, ty = signed_w * njy, tz = signed_w * njz;
-        const bool live = k < length;
+        const bool live = k < r.length;
         sx = live ? sx + tx : sx;
         sy = live ? sy + ty : sy;
         sz = live ? sz + tz : sz;

@@ -17,7 +17,7 @@
  *   moves float[count] output t, metres along n_p
  * Scalars: inv_sigma_f_sq = 1 / sigma_f^2 (1/m^2), inv_g_scale = 1 / (1 - cos sigma_g).
  */
-#include "common.clh"
+#include "sliced_rows.clh"
 
 __kernel void position_smoothing(__global const float* positions, const int stride, const int count,
                                  __global const float* normals, __global const int* lengths,
@@ -27,31 +27,24 @@ __kernel void position_smoothing(__global const float* positions, const int stri
     const int item = (int)get_global_id(0);
     /* PoCL's loop interchange needs a barrier to put the work-item loop inside the row loop. */
     barrier(CLK_GLOBAL_MEM_FENCE);
-    const int i = min(item, count - 1);
-    const int slice = (int)get_local_size(0);
-    const int width = slice_width[get_group_id(0)];
-    __global const int* row = indices + slice_start[get_group_id(0)] + (int)get_local_id(0);
-    const int length = lengths[item];
+    const SlicedRow r = lr_sliced_row(lengths, slice_start, slice_width, indices, count);
+    const int i = r.point;
     const float npx = normals[i], npy = normals[stride + i], npz = normals[2 * stride + i];
-    const float xh = positions[i], yh = positions[stride + i], zh = positions[2 * stride + i];
-    const float xl = positions[3 * stride + i], yl = positions[4 * stride + i],
-                zl = positions[5 * stride + i];
+    const ScalarPosition p = lr_scalar_position(positions, stride, i);
     float weighted = 0.0f;
     float weight_sum = 0.0f;
-    for (int k = 0; k < width; ++k) {
-        const int j = row[k * slice];
+    for (int k = 0; k < r.width; ++k) {
+        const int j = r.row[k * r.slice];
         const float njx = normals[j], njy = normals[stride + j], njz = normals[2 * stride + j];
-        /* lr_offset's (hi_j - hi_i) + (lo_j - lo_i), component by component */
-        const float dx = (positions[j] - xh) + (positions[3 * stride + j] - xl);
-        const float dy = (positions[stride + j] - yh) + (positions[4 * stride + j] - yl);
-        const float dz = (positions[2 * stride + j] - zh) + (positions[5 * stride + j] - zl);
+        float dx, dy, dz;
+        lr_scalar_offset(positions, stride, p, j, &dx, &dy, &dz);
         const float cosine = npx * njx + npy * njy + npz * njz;
         const float w = lr_bilateral_weight(dx * dx + dy * dy + dz * dz, inv_sigma_f_sq,
                                             1.0f - fabs(cosine), inv_g_scale);
         /* The term first, then the select: an expression inside the select becomes a branch,
          * which PoCL does not vectorise. */
         const float term = w * ((dx * njx + dy * njy + dz * njz) * cosine);
-        const bool live = k < length;
+        const bool live = k < r.length;
         weighted = live ? weighted + term : weighted;
         weight_sum = live ? weight_sum + w : weight_sum;
     }
