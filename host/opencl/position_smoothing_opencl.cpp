@@ -24,7 +24,7 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
         .sliced_lists(workspace_.sliced_a)
         .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .buffer(workspace_.floats_a);
-    session_.enqueue(kernel, n);
+    session_.enqueue(kernel, n, workspace_.sliced_a.slice);
     const std::vector<float> moves = workspace_.floats_a.download(queue);
     positions_out.resize(n);
     parallel_for_each_point(n, [&](std::size_t i) {

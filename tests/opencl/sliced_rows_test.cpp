@@ -70,6 +70,24 @@ TEST(SlicedRows, EveryEntryLiesWhereTheKernelsReadIt) {
     }
 }
 
+// Rows of wildly different lengths side by side would pad each slice to its longest: there the
+// rows go one to a slice (no padding), elsewhere in slices of the work-group size.
+TEST(SlicedRows, RowsThatWouldPadTooMuchGoOneToASlice) {
+    EXPECT_EQ(slice_for(random_rows(1000, 5), 64), 64u);
+    NeighbourLists uneven;
+    for (std::size_t i = 0; i < 6400; ++i) {
+        const int n = i % 64 == 0 ? 1000 : 1;
+        for (int k = 0; k < n; ++k) uneven.indices.push_back(static_cast<std::int32_t>(i));
+        uneven.offsets.push_back(static_cast<std::int32_t>(uneven.indices.size()));
+    }
+    EXPECT_EQ(slice_for(uneven, 64), 1u);
+    const SlicedRows alone = slice_rows(uneven, 1);
+    EXPECT_EQ(alone.indices.size(), uneven.indices.size());
+    expect_layout_of(uneven, 1);
+    // A tiny cloud pads a lot, and cheaply: it keeps its slices.
+    EXPECT_EQ(slice_for(random_rows(3, 2), 64), 64u);
+}
+
 TEST(SlicedRows, NoRowsGiveNoSlicesAndASliceNeedsARow) {
     const SlicedRows none = slice_rows(NeighbourLists{}, 64);
     EXPECT_TRUE(none.lengths.empty());

@@ -49,8 +49,16 @@ cl_kernel Session::kernel(const std::string& name, const std::string& options) {
 }
 
 void Session::enqueue(cl_kernel kernel, std::size_t count) {
+    enqueue(kernel, count, work_group_size_);
+}
+
+void Session::enqueue(cl_kernel kernel, std::size_t count, std::size_t local) {
     if (count == 0) return;
-    const std::size_t local = work_group_size_;
+    if (local == 0 || local > work_group_size_) {
+        throw InvalidParameter("opencl: a launch of " + std::to_string(local) +
+                               "-item work-groups, the session's size is " +
+                               std::to_string(work_group_size_));
+    }
     const std::size_t global = (count + local - 1) / local * local;
     check(clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global, &local, 0, nullptr,
                                  nullptr),

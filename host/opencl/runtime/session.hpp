@@ -36,6 +36,9 @@ class Session {
     /// Enqueues `kernel` over `count` work-items, one per point: the global size is `count`
     /// rounded up to the work-group size, and kernels return early for ids >= count.
     void enqueue(cl_kernel kernel, std::size_t count);
+    /// The same with work-groups of `local` (> 0, at most the work-group size) work-items: the
+    /// kernels on rows in slices run with the slice their rows were laid out in.
+    void enqueue(cl_kernel kernel, std::size_t count, std::size_t local);
 
     /// Blocks until every enqueued command has finished.
     void finish();

@@ -9,6 +9,26 @@
 
 namespace lidar_refine::opencl {
 
+std::size_t slice_for(const NeighbourLists& lists, std::size_t preferred) {
+    const std::size_t rows = lists.point_count();
+    if (preferred <= 1 || rows == 0) return std::max<std::size_t>(preferred, 1);
+    const std::size_t slices = (rows + preferred - 1) / preferred;
+    std::vector<std::size_t> padded(slices, 0);
+    parallel_for_each_point(slices, [&](std::size_t s) {
+        std::int32_t widest = 0;
+        for (std::size_t row = s * preferred; row < std::min(rows, (s + 1) * preferred); ++row) {
+            widest = std::max(widest, lists.offsets[row + 1] - lists.offsets[row]);
+        }
+        padded[s] = static_cast<std::size_t>(widest) * preferred;
+    });
+    double total = 0.0;
+    for (const std::size_t entries : padded) total += static_cast<double>(entries);
+    // A slice's worth of padding is allowed whatever the rows: tiny clouds pad a lot, and cheaply.
+    const double allowed = kMostSlicedGrowth * static_cast<double>(lists.indices.size()) +
+                           static_cast<double>(preferred * preferred);
+    return total <= allowed ? preferred : 1;
+}
+
 SlicedRows slice_rows(const NeighbourLists& lists, std::size_t slice) {
     const std::size_t rows = lists.point_count();
     if (slice == 0) throw InvalidParameter("opencl: sliced rows need at least one row per slice");

@@ -24,6 +24,13 @@ struct SlicedRows {
     std::vector<std::int32_t> indices;
 };
 
+/// Slices of `preferred` rows (the work-group size) unless they would hold more than
+/// kMostSlicedGrowth times the rows' entries, else 1 (every row alone: no padding, and no vector
+/// lanes). Morton-ordered clouds pad by 1.25-1.7x; rows of wildly different lengths side by
+/// side could pad by up to `preferred` times.
+constexpr double kMostSlicedGrowth = 4.0;
+std::size_t slice_for(const NeighbourLists& lists, std::size_t preferred);
+
 /// The rows of `lists` in slices of `slice` rows (no slice for no rows). Throws InvalidParameter
 /// for a slice of 0 rows, InputError when the sliced entries exceed the int32 range.
 SlicedRows slice_rows(const NeighbourLists& lists, std::size_t slice);

@@ -92,10 +92,11 @@ void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size
 }
 
 void upload_sliced_lists(cl_command_queue queue, const NeighbourLists& lists,
-                         std::size_t point_count, std::size_t slice, const std::string& what,
+                         std::size_t point_count, std::size_t preferred, const std::string& what,
                          DeviceSlicedLists& out) {
     check_lists(lists, point_count, what);
-    const SlicedRows rows = slice_rows(lists, slice);
+    const SlicedRows rows = slice_rows(lists, slice_for(lists, preferred));
+    out.slice = rows.slice;
     out.lengths.upload(queue, rows.lengths);
     out.slice_start.upload(queue, rows.slice_start);
     out.slice_width.upload(queue, rows.slice_width);

@@ -45,6 +45,7 @@ struct DeviceLists {
 struct DeviceSlicedLists {
     explicit DeviceSlicedLists(cl_context context)
         : lengths(context), slice_start(context), slice_width(context), indices(context) {}
+    std::size_t slice = 1;  ///< rows per slice: the work-group size the kernels run with
     Buffer<cl_int> lengths;
     Buffer<cl_int> slice_start;
     Buffer<cl_int> slice_width;
@@ -56,10 +57,10 @@ struct DeviceSlicedLists {
 void upload_lists(cl_command_queue queue, const NeighbourLists& lists, std::size_t point_count,
                   const std::string& what, DeviceLists& out);
 
-/// The checks of upload_lists, then `lists` in slices of `slice` rows (the launches' work-group
-/// size) into `out`.
+/// The checks of upload_lists, then `lists` in slices of slice_for(lists, preferred) rows into
+/// `out` (`preferred`: the launches' work-group size; the kernels run with out.slice).
 void upload_sliced_lists(cl_command_queue queue, const NeighbourLists& lists,
-                         std::size_t point_count, std::size_t slice, const std::string& what,
+                         std::size_t point_count, std::size_t preferred, const std::string& what,
                          DeviceSlicedLists& out);
 
 /// upload_lists for lists the caller is done with: the ids go up in slices and each slice's host
