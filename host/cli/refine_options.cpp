@@ -130,8 +130,9 @@ std::vector<OptionSpec> refine_option_table(RefineCommandOptions& o) {
         {"--backend",
          {"NAME"},
          "auto (OpenCL when a device exists, the reference below " +
-             std::to_string(kAutoCpuEngineMinimumPoints) +
-             " points on a CPU device), serial or opencl",
+             std::to_string(kAutoCpuEngineMinimumPoints) + " points on a CPU device, " +
+             std::to_string(kAutoCpuEngineMinimumPointsUncached) +
+             " where no kernel binaries are kept), serial or opencl",
          store_string(o.backend)},
         {"--device",
          {"TEXT"},

@@ -146,7 +146,7 @@ void write_refine_report(const std::string& path, const RefineRun& run) {
 namespace {
 
 std::string auto_reference_note() {
-    return ": auto takes it below " + std::to_string(kAutoCpuEngineMinimumPoints) +
+    return ": auto takes it below " + std::to_string(auto_cpu_engine_minimum_points()) +
            " points on a CPU device";
 }
 

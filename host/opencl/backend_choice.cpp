@@ -36,8 +36,13 @@ std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options) {
     }
 }
 
+std::size_t auto_cpu_engine_minimum_points() {
+    return opencl_kernel_binaries_kept() ? kAutoCpuEngineMinimumPoints
+                                         : kAutoCpuEngineMinimumPointsUncached;
+}
+
 bool auto_prefers_reference(const OpenClOptions& options, std::size_t point_count) {
-    if (point_count >= kAutoCpuEngineMinimumPoints) return false;
+    if (point_count >= auto_cpu_engine_minimum_points()) return false;
     try {
         return select_opencl_device(options).type == "CPU";
     } catch (const NoDeviceError&) {
@@ -48,7 +53,7 @@ bool auto_prefers_reference(const OpenClOptions& options, std::size_t point_coun
 std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options, std::size_t point_count) {
     if (!auto_prefers_reference(options, point_count)) return make_auto_backend(options);
     log_info("backend auto: " + std::to_string(point_count) + " points, fewer than " +
-             std::to_string(kAutoCpuEngineMinimumPoints) +
+             std::to_string(auto_cpu_engine_minimum_points()) +
              " on a CPU device: using the serial reference backend, which is faster there "
              "(--backend opencl runs the engine)");
     return make_reference_backend();

@@ -8,6 +8,7 @@
 
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
+#include "opencl/runtime/program_binary_cache.hpp"
 
 namespace lidar_refine {
 namespace opencl {
@@ -79,6 +80,10 @@ void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,
 }
 
 }  // namespace opencl
+
+bool opencl_kernel_binaries_kept() {
+    return opencl::ProgramBinaryCache::from_environment().enabled();
+}
 
 std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options) {
     return std::make_unique<opencl::OpenClBackend>(options);

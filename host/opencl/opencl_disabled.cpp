@@ -19,6 +19,8 @@ const char* const kNoEngine =
 
 std::vector<OpenClDeviceInfo> list_opencl_devices() { return {}; }
 
+bool opencl_kernel_binaries_kept() { return false; }
+
 OpenClDeviceInfo select_opencl_device(const OpenClOptions&) { throw NoDeviceError(kNoEngine); }
 
 std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions&) {

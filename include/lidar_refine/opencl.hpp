@@ -93,16 +93,30 @@ std::unique_ptr<Backend> make_opencl_backend(const OpenClOptions& options);
 std::unique_ptr<Backend> make_auto_backend(const OpenClOptions& options);
 
 /// Below this many points `--backend auto` runs the serial reference when the selected device is
-/// a CPU: the engine's start-up on PoCL (context, kernels from the stored binaries: about 0.1 s)
-/// costs more than its passes save. The default refine meets the reference at about 10k points
-/// and gains 1.15-1.2x at 30k and 1.4x at 50k; the smoothing step alone ties from 30k
-/// (docs/performance.md, "Kernel binaries kept between runs"). Not applied to GPUs, where no
-/// crossover has been measured.
-constexpr std::size_t kAutoCpuEngineMinimumPoints = 30000;
+/// a CPU and the engine keeps its kernel binaries between runs: the engine's start-up on PoCL
+/// (context, kernels from the stored binaries: about 0.1 s) costs more than its passes save. The
+/// default refine meets the reference at about 12k points and gains 1.25x at 20k and 1.4x at
+/// 30k; the smoothing step alone ties at 20k-30k (docs/performance.md, "Where `auto` switches,
+/// after this round").
+/// Not applied to GPUs, where no crossover has been measured.
+constexpr std::size_t kAutoCpuEngineMinimumPoints = 20000;
+/// The same where the engine keeps no kernel binaries (opencl_kernel_binaries_kept() false): each
+/// start then builds every program from source, 0.5 s more, and the default refine meets the
+/// reference at about 60k points.
+constexpr std::size_t kAutoCpuEngineMinimumPointsUncached = 60000;
+
+/// Whether the engine keeps its kernel binaries between runs: the environment names a folder for
+/// them (LIDAR_REFINE_KERNEL_CACHE, XDG_CACHE_HOME or HOME; README, "Backends"). False in a build
+/// without the engine.
+bool opencl_kernel_binaries_kept();
+
+/// The threshold `--backend auto` applies on a CPU device now: kAutoCpuEngineMinimumPoints, or
+/// kAutoCpuEngineMinimumPointsUncached where no kernel binaries are kept.
+std::size_t auto_cpu_engine_minimum_points();
 
 /// Whether `--backend auto` runs the serial reference for a cloud of `point_count` points although
 /// a device exists: the selected device is a CPU (checked without starting it) and the cloud has
-/// fewer than kAutoCpuEngineMinimumPoints points. False when no device matches.
+/// fewer than auto_cpu_engine_minimum_points() points. False when no device matches.
 bool auto_prefers_reference(const OpenClOptions& options, std::size_t point_count);
 
 /// make_auto_backend() for a cloud of `point_count` points: the serial reference where

@@ -34,11 +34,15 @@ TEST(Cli, UsageAndHelp) {
     EXPECT_EQ(synth_help.exit_code, 0);
     EXPECT_NE(synth_help.out.find("square-hole"), std::string::npos) << synth_help.out;
     EXPECT_NE(synth_help.out.find("--sampling"), std::string::npos);
-    // The help names the threshold `auto` applies, not a figure of an older release.
+    // The help names the thresholds `auto` applies, not figures of an older release.
     const auto refine_help = run_cli("refine --help");
     EXPECT_EQ(refine_help.exit_code, 0);
     EXPECT_NE(refine_help.out.find("the reference below " +
                                    std::to_string(kAutoCpuEngineMinimumPoints) + " points"),
+              std::string::npos)
+        << refine_help.out;
+    EXPECT_NE(refine_help.out.find(std::to_string(kAutoCpuEngineMinimumPointsUncached) +
+                                   " where no kernel binaries are kept"),
               std::string::npos)
         << refine_help.out;
 }

@@ -178,11 +178,12 @@ TEST(OpenClDevices, AutoPicksTheReferenceForSmallCloudsOnACpu) {
     set_log_sink([&](LogLevel level, const std::string& message) {
         (level == LogLevel::kInfo ? infos : warnings).push_back(message);
     });
-    const std::size_t small = kAutoCpuEngineMinimumPoints - 1;
+    const std::size_t threshold = auto_cpu_engine_minimum_points();
+    const std::size_t small = threshold - 1;
     EXPECT_EQ(auto_prefers_reference(any, small), cpu);
-    EXPECT_FALSE(auto_prefers_reference(any, kAutoCpuEngineMinimumPoints));
+    EXPECT_FALSE(auto_prefers_reference(any, threshold));
     EXPECT_EQ(make_auto_backend(any, small)->name() == "reference", cpu);
-    EXPECT_EQ(make_auto_backend(any, kAutoCpuEngineMinimumPoints)->name().rfind("opencl", 0), 0u);
+    EXPECT_EQ(make_auto_backend(any, threshold)->name().rfind("opencl", 0), 0u);
     EXPECT_EQ(infos.size(), cpu ? 1u : 0u);
     if (cpu) {
         EXPECT_TRUE(contains(infos[0], std::to_string(small) + " points")) << infos[0];
@@ -201,6 +202,22 @@ TEST(OpenClDevices, AutoPicksTheReferenceForSmallCloudsOnACpu) {
         EXPECT_THROW(make_auto_backend(absent, 10), NoDeviceError);
     }
     set_log_sink(nullptr);
+}
+
+// Without kept kernel binaries every start builds the programs from source (0.5 s more), so
+// `auto` keeps the reference up to a larger cloud; with them, the smaller threshold.
+TEST(OpenClDevices, AutoWaitsLongerWhereNoKernelBinariesAreKept) {
+    {
+        const ScopedEnv off("LIDAR_REFINE_KERNEL_CACHE", "off");
+        EXPECT_FALSE(opencl_kernel_binaries_kept());
+        EXPECT_EQ(auto_cpu_engine_minimum_points(), kAutoCpuEngineMinimumPointsUncached);
+    }
+    {
+        const ScopedEnv folder("LIDAR_REFINE_KERNEL_CACHE", "/tmp/lidar-refine-kernels-test");
+        EXPECT_TRUE(opencl_kernel_binaries_kept());
+        EXPECT_EQ(auto_cpu_engine_minimum_points(), kAutoCpuEngineMinimumPoints);
+    }
+    EXPECT_LT(kAutoCpuEngineMinimumPoints, kAutoCpuEngineMinimumPointsUncached);
 }
 
 TEST(OpenClKernels, SourcesHaveTheirIncludesExpanded) {
