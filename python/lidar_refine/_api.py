@@ -81,8 +81,8 @@ def refine(
         when any point has it, otherwise every point).
     steps: any of "smooth", "upsample", "enhance" (a sequence or a comma string).
     backend: "auto" (OpenCL when a device exists, else the serial reference; the reference also
-        below 30,000 points on a CPU device), "serial" or "opencl"; device: an OpenCL device
-        index or part of its name.
+        below 20,000 points on a CPU device, 60,000 where no kernel binaries are kept), "serial"
+        or "opencl"; device: an OpenCL device index or part of its name.
     params: the command line's parameters by name, underscores for dashes: spacing (m),
         beta, height_tolerance (m), theta_c_deg, sigma_g_deg, normal_k, normal_iterations,
         position_iterations, boundary_direction_iterations, boundary_position_iterations,
