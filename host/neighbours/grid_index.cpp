@@ -268,11 +268,11 @@ void GridIndex::radius_search(const Eigen::Vector3d& query, double radius,
     for (std::size_t r = 0; r < rows; ++r) candidates += spans[r].second - spans[r].first;
     // Sorted as 64-bit keys, (the squared distance rounded to float, the sorted slot), by
     // distance buckets (sort_distance_keys): integer compares and 8-byte moves, faster than
-    // ordering the (distance, index) pairs themselves. Rounding
-    // to float keeps the order of unequal keys (it is monotonic), so only keys that tie in their
-    // float part can be out of (distance, index) order, and the insertion pass below puts them
-    // right. Every candidate is written and the count advanced only for those inside: no
-    // branch to mispredict on the one test a query makes most.
+    // ordering the (distance, index) pairs themselves. Rounding to float keeps the order of
+    // unequal keys (it is monotonic), so only keys that tie in their float part can be out of
+    // (distance, index) order, and the insertion pass below puts them right. Every candidate is
+    // written and the count advanced only for those inside: no branch to mispredict on the one test
+    // a query makes most.
     thread_local std::vector<std::uint64_t> keys;
     keys.resize(candidates);
     std::size_t count = 0;

@@ -23,8 +23,7 @@ void OpenClBackend::smooth_normals(const std::vector<Eigen::Vector3d>& positions
         .sliced_lists(workspace_.sliced_a)
         .bilateral_weights(params.sigma_f, params.sigma_g_deg)
         .field(workspace_.vectors_out);
-    session_.enqueue(kernel, n, workspace_.sliced_a.slice);
-    download_vectors(session_.queue(), workspace_.vectors_out, normals_out);
+    run_pass(kernel, n, workspace_.sliced_a.slice, normals_out);
 }
 
 }  // namespace lidar_refine::opencl

@@ -75,7 +75,12 @@ void OpenClBackend::upload_rows_releasing(cl_command_queue queue, NeighbourLists
 
 void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,
                              std::vector<Eigen::Vector3d>& out) {
-    session_.enqueue(kernel, count);
+    run_pass(kernel, count, session_.work_group_size(), out);
+}
+
+void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count, std::size_t local,
+                             std::vector<Eigen::Vector3d>& out) {
+    session_.enqueue(kernel, count, local);
     download_vectors(session_.queue(), workspace_.vectors_out, out);
 }
 

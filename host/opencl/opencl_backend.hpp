@@ -136,6 +136,9 @@ class OpenClBackend final : public ComputeBackend {
                                 const NeighbourLists& neighbours, NeighbourLists* release,
                                 const BoundaryParams& params, BoundaryDetection& out);
     void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
+    // The same in work-groups of `local` items (a sliced-row kernel: its rows' slice).
+    void run_pass(cl_kernel kernel, std::size_t count, std::size_t local,
+                  std::vector<Eigen::Vector3d>& out);
 
     Session session_;
     Workspace workspace_;
