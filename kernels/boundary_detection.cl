@@ -30,6 +30,10 @@
 #include "common.clh"
 #include "largest_gap.clh"
 
+#if LR_BOUNDARY_SORT_CAP % 8 != 0
+#error "the angles are computed eight at a time: LR_BOUNDARY_SORT_CAP must be a multiple of 8"
+#endif
+
 typedef struct {
     float3 n, u, v;
     float h, coincident_sq;
@@ -90,8 +94,7 @@ __kernel void boundary_detection(__global const float* positions, const int stri
     /* The neighbourhood is the first `used` kept candidates, used = max(within, min(m, kept
      * overall)): one pass that stops once the radius prefix is done and m are kept finds it. */
     const int radius_count = radius_counts[i];
-    float angles[LR_BOUNDARY_SORT_CAP];
-    float lowest = INFINITY, highest = -INFINITY;
+    float qx[LR_BOUNDARY_SORT_CAP], qy[LR_BOUNDARY_SORT_CAP], angles[LR_BOUNDARY_SORT_CAP];
     float2 centroid = (float2)(0.0f);
     float distance_sum = 0.0f;
     float2 q;
@@ -101,12 +104,26 @@ __kernel void boundary_detection(__global const float* positions, const int stri
         centroid += q;
         distance_sum += sqrt(lr_dot2(q, q));
         if (used < LR_BOUNDARY_SORT_CAP) {
-            const float angle = lr_atan2(q.y, q.x);
-            angles[used] = angle;
-            lowest = fmin(lowest, angle);
-            highest = fmax(highest, angle);
+            qx[used] = q.x;
+            qy[used] = q.y;
         }
         ++used;
+    }
+    /* The kept projections' angles eight at a time (lr_atan2_8: lr_atan2's floats), the tail of
+     * the last eight padded with (1, 0). */
+    const int stored = min(used, LR_BOUNDARY_SORT_CAP);
+    const int padded = (stored + 7) & ~7;
+    for (int k = stored; k < padded; ++k) {
+        qx[k] = 1.0f;
+        qy[k] = 0.0f;
+    }
+    for (int k = 0; k < padded; k += 8) {
+        vstore8(lr_atan2_8(vload8(0, qy + k), vload8(0, qx + k)), 0, angles + k);
+    }
+    float lowest = INFINITY, highest = -INFINITY;
+    for (int k = 0; k < stored; ++k) {
+        lowest = fmin(lowest, angles[k]);
+        highest = fmax(highest, angles[k]);
     }
 
     float gap = LR_TWO_PI;

@@ -50,7 +50,7 @@ function(lidar_refine_test path)
                          PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(name IN ITEMS discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
+foreach(name IN ITEMS boundary_lists discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
                       point_cloud point_subset progress_meter render shared_lists synth synth_truth
                       tile_grid)
     lidar_refine_test(unit/${name}_test)
@@ -73,6 +73,7 @@ lidar_refine_test(cli/tile_cli_test)
 # The render test reads the PNGs back with libpng.
 target_link_libraries(render_cli_test PRIVATE PNG::PNG)
 if(LIDAR_REFINE_WITH_OPENCL)
+    lidar_refine_test(opencl/atan2_lanes_test)
     lidar_refine_test(opencl/colour_grid_test)
     lidar_refine_test(opencl/largest_gap_test)
     lidar_refine_test(opencl/sliced_rows_test)
