@@ -54,4 +54,30 @@ NeighbourLists build_rows(std::size_t count,
     return lists;
 }
 
+NeighbourLists build_member_rows(
+    std::size_t count, const std::vector<std::uint32_t>& members,
+    const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row) {
+    if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+        throw InputError("neighbours: too many points for int32 neighbour lists (" +
+                         std::to_string(count) + ")");
+    }
+    for (std::size_t k = 0; k < members.size(); ++k) {
+        if (members[k] >= count || (k > 0 && members[k] <= members[k - 1])) {
+            throw InvalidParameter("neighbours: row members must ascend below the point count");
+        }
+    }
+    NeighbourLists compact =
+        build_rows(members.size(),
+                   [&](std::size_t k, std::vector<std::int32_t>& out) { row(members[k], out); });
+    NeighbourLists lists;
+    lists.offsets.assign(count + 1, 0);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        if (k < members.size() && members[k] == i) ++k;
+        lists.offsets[i + 1] = compact.offsets[k];
+    }
+    lists.indices = std::move(compact.indices);
+    return lists;
+}
+
 }  // namespace lidar_refine

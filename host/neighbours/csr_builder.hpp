@@ -16,4 +16,11 @@ namespace lidar_refine {
 NeighbourLists build_rows(std::size_t count,
                           const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row);
 
+/// The lists of `count` points of which only `members` (ascending, each below count) have rows:
+/// `row(i, out)` is called for those alone, every other row is empty. The same lists as
+/// build_rows with a `row` that returns at once for the others, without a call per point.
+NeighbourLists build_member_rows(
+    std::size_t count, const std::vector<std::uint32_t>& members,
+    const std::function<void(std::size_t, std::vector<std::int32_t>&)>& row);
+
 }  // namespace lidar_refine

@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "lidar_refine/error.hpp"
+#include "neighbours/point_search.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -15,6 +16,14 @@ std::vector<Eigen::Vector3d> gather(const std::vector<Eigen::Vector3d>& position
     std::vector<Eigen::Vector3d> out;
     out.reserve(members.size());
     for (const std::uint32_t m : members) out.push_back(positions[m]);
+    return out;
+}
+
+std::vector<Eigen::Vector3d> flattened(const std::vector<Eigen::Vector3d>& positions,
+                                       const std::vector<std::uint32_t>& members) {
+    std::vector<Eigen::Vector3d> out;
+    out.reserve(members.size());
+    for (const std::uint32_t m : members) out.emplace_back(positions[m].x(), positions[m].y(), 0.0);
     return out;
 }
 
@@ -93,37 +102,43 @@ BoundaryLists build_boundary_lists(const std::vector<Eigen::Vector3d>& positions
         for (const auto& [block, ids] : per_block) {
             trees.emplace(block, PointIndex(gather(positions, ids), SearchSpace::k3d));
         }
-        lists.block_knn = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
-            if (boundary[i] == 0) return;
-            thread_local std::vector<Neighbour> found;
-            const auto& ids = per_block.at(block_of(i));
-            trees.at(block_of(i)).knn_search(positions[i], knn_k + 1, found);
-            bool has_self = false;
-            for (const Neighbour& nb : found) has_self |= ids[nb.index] == i;
-            // Duplicates of b may crowd b itself out of its k+1 nearest: put b first.
-            row.push_back(static_cast<std::int32_t>(i));
-            for (const Neighbour& nb : found) {
-                if (ids[nb.index] == i) continue;
-                if (!has_self && row.size() == knn_k + 1) break;
-                row.push_back(static_cast<std::int32_t>(ids[nb.index]));
-            }
-        });
+        lists.block_knn =
+            build_member_rows(n, members, [&](std::size_t i, std::vector<std::int32_t>& row) {
+                thread_local std::vector<Neighbour> found;
+                const auto& ids = per_block.at(block_of(i));
+                trees.at(block_of(i)).knn_search(positions[i], knn_k + 1, found);
+                bool has_self = false;
+                for (const Neighbour& nb : found) has_self |= ids[nb.index] == i;
+                // Duplicates of b may crowd b itself out of its k+1 nearest: put b first.
+                row.push_back(static_cast<std::int32_t>(i));
+                for (const Neighbour& nb : found) {
+                    if (ids[nb.index] == i) continue;
+                    if (!has_self && row.size() == knn_k + 1) break;
+                    row.push_back(static_cast<std::int32_t>(ids[nb.index]));
+                }
+            });
     }
     if (radius > 0.0) {
-        const PointIndex xy_index(gather(positions, members), SearchSpace::kXy);
-        lists.xy_radius = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
-            if (boundary[i] == 0) return;
-            thread_local std::vector<Neighbour> found;
-            xy_index.radius_search(positions[i], radius, found);
-            for (const Neighbour& nb : found)
-                row.push_back(static_cast<std::int32_t>(members[nb.index]));
-        });
-        lists.block_xy_radius = build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
-            for (const std::int32_t* j = lists.xy_radius.begin(i); j != lists.xy_radius.end(i);
-                 ++j) {
-                if (block_of(static_cast<std::size_t>(*j)) == block_of(i)) row.push_back(*j);
-            }
-        });
+        // x-y distances as 3D ones of the points laid flat: the grid's answer, and the k-d
+        // tree's where no grid fits, are then those of an x-y search bit for bit (a zero
+        // height difference adds an exact 0 to the sum).
+        const std::vector<Eigen::Vector3d> flat = flattened(positions, members);
+        const PointSearch xy_index(flat, radius);
+        lists.xy_radius =
+            build_member_rows(n, members, [&](std::size_t i, std::vector<std::int32_t>& row) {
+                thread_local std::vector<Neighbour> found;
+                xy_index.radius_search(Eigen::Vector3d(positions[i].x(), positions[i].y(), 0.0),
+                                       radius, found);
+                for (const Neighbour& nb : found)
+                    row.push_back(static_cast<std::int32_t>(members[nb.index]));
+            });
+        lists.block_xy_radius =
+            build_member_rows(n, members, [&](std::size_t i, std::vector<std::int32_t>& row) {
+                for (const std::int32_t* j = lists.xy_radius.begin(i); j != lists.xy_radius.end(i);
+                     ++j) {
+                    if (block_of(static_cast<std::size_t>(*j)) == block_of(i)) row.push_back(*j);
+                }
+            });
     }
     return lists;
 }
