@@ -19,17 +19,26 @@ OpenClBackend::OpenClBackend(const OpenClOptions& options)
 std::string OpenClBackend::name() const { return "opencl (" + session_.device().info().name + ")"; }
 
 void OpenClBackend::hold_inputs(const std::vector<const void*>& inputs) {
-    held_ = inputs;
-    holders_ = Holders{};
+    // Slots record held inputs only, and a release forgets every input no hold names any more:
+    // what the slots hold now is current, and stays so under the new promise.
+    held_.push_back(inputs);
 }
 
 void OpenClBackend::release_inputs() {
-    held_.clear();
-    holders_ = Holders{};
+    if (!held_.empty()) held_.pop_back();
+    for (const void** holder :
+         {&holders_.positions, &holders_.vectors_a, &holders_.vectors_b, &holders_.lists_a,
+          &holders_.lists_b, &holders_.lists_c, &holders_.sliced_a}) {
+        if (!is_held(*holder)) *holder = nullptr;
+    }
 }
 
 bool OpenClBackend::is_held(const void* input) const {
-    return std::find(held_.begin(), held_.end(), input) != held_.end();
+    if (input == nullptr) return false;
+    for (const std::vector<const void*>& hold : held_) {
+        if (std::find(hold.begin(), hold.end(), input) != hold.end()) return true;
+    }
+    return false;
 }
 
 cl_command_queue OpenClBackend::begin_pass(const std::vector<Eigen::Vector3d>& positions) {

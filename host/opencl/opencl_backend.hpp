@@ -52,6 +52,10 @@ class OpenClBackend final : public ComputeBackend {
                         const std::vector<Eigen::Vector3d>& normals_in,
                         const NeighbourLists& neighbours, const NormalSmoothingParams& params,
                         std::vector<Eigen::Vector3d>& normals_out) override;
+    void smooth_normals_repeatedly(const std::vector<Eigen::Vector3d>& positions,
+                                   std::vector<Eigen::Vector3d>& normals,
+                                   const NeighbourLists& neighbours,
+                                   const NormalSmoothingParams& params, int iterations) override;
     void smooth_positions(const std::vector<Eigen::Vector3d>& positions_in,
                           const std::vector<Eigen::Vector3d>& normals,
                           const NeighbourLists& neighbours, const PositionSmoothingParams& params,
@@ -142,7 +146,7 @@ class OpenClBackend final : public ComputeBackend {
 
     Session session_;
     Workspace workspace_;
-    std::vector<const void*> held_;
+    std::vector<std::vector<const void*>> held_;  // the holds in force, latest last
     Holders holders_;
     std::size_t prepared_count_ = 0;
     int prepared_stride_ = 0;

@@ -96,7 +96,8 @@ class ComputeBackend : public Backend {
     /// The caller's promise for the passes until release_inputs(): the arrays at these addresses
     /// (point fields or neighbour lists) stay alive and unchanged, so a backend may keep them on
     /// its device instead of uploading them for every pass (HeldInputs says it for a scope).
-    /// Default: keeps nothing.
+    /// Holds nest: release_inputs() ends the latest, and what an earlier one still holds may
+    /// stay on the device for the next scope's passes. Default: keeps nothing.
     virtual void hold_inputs(const std::vector<const void*>& inputs) { (void)inputs; }
     virtual void release_inputs() {}
     /// algorithm.md D3 + docs/decisions.md: two passes. (1) PCA of each point with its `neighbours`
@@ -150,6 +151,20 @@ class ComputeBackend : public Backend {
                                 const NeighbourLists& neighbours,
                                 const NormalSmoothingParams& params,
                                 std::vector<Eigen::Vector3d>& normals_out) = 0;
+
+    /// `iterations` passes of smooth_normals, each reading the normals the last one wrote, from
+    /// `normals` into `normals`: that loop's normals exactly. A device backend keeps the normals
+    /// on its device between the passes.
+    virtual void smooth_normals_repeatedly(const std::vector<Eigen::Vector3d>& positions,
+                                           std::vector<Eigen::Vector3d>& normals,
+                                           const NeighbourLists& neighbours,
+                                           const NormalSmoothingParams& params, int iterations) {
+        std::vector<Eigen::Vector3d> next;
+        for (int it = 0; it < iterations; ++it) {
+            smooth_normals(positions, normals, neighbours, params, next);
+            normals.swap(next);
+        }
+    }
 
     /// algorithm.md 2.2: one Jacobi pass of position smoothing; each point moves along its own
     /// normal.

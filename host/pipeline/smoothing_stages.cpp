@@ -90,12 +90,9 @@ void smooth_normals(PointCloud& cloud, const NormalSmoothingParams& params, Back
 void smooth_normals_with_lists(PointCloud& cloud, const NormalSmoothingParams& params,
                                Backend& backend, const NeighbourLists& lists) {
     if (params.iterations == 0 || cloud.empty()) return;
-    std::vector<Eigen::Vector3d> next;
     const HeldInputs held(passes_of(backend), {&cloud.positions, &lists});
-    for (int it = 0; it < params.iterations; ++it) {
-        passes_of(backend).smooth_normals(cloud.positions, cloud.normals, lists, params, next);
-        cloud.normals.swap(next);
-    }
+    passes_of(backend).smooth_normals_repeatedly(cloud.positions, cloud.normals, lists, params,
+                                                 params.iterations);
 }
 
 std::size_t smooth_positions(PointCloud& cloud, const PositionSmoothingParams& params,

@@ -204,6 +204,9 @@ SmoothingReport run_smoothing_step(PointCloud& cloud, const RefineParams& params
         return report.boundary_points;
     });
     if (smooth) {
+        // Both smoothings read the same rows unless their radii differ: held across the two
+        // stages, a device keeps them from one stage to the next.
+        const HeldInputs smoothing_rows(passes_of(backend), {&lists.smoothing});
         stages.run("normal_smoothing", p.normal_smoothing.iterations, [&] {
             smooth_normals_with_lists(cloud, p.normal_smoothing, backend, lists.smoothing);
             return cloud.size();

@@ -120,6 +120,40 @@ TEST(OpenClDeterminism, HeldInputsDoNotOutliveTheirStage) {
     EXPECT_EQ(refine_bytes(*reused), fresh);
 }
 
+// Holds nest (the smoothing step holds the smoothing rows across both smoothings, each stage
+// its own inputs inside): what only the inner hold named is uploaded again after it ends, so
+// positions changed in place between two inner holds are read as they are now, and rows the
+// outer hold keeps serve both. Each pass equals the same pass on a fresh backend.
+TEST(OpenClDeterminism, NestedHoldsKeepOnlyWhatAHoldStillNames) {
+    PointCloud cloud = input_cloud();
+    const RefineParams p =
+        RefineParams{}.resolve(estimate_spacing(cloud, RefineParams{}.spacing).spacing);
+    const auto backend = testing::make_test_opencl_backend();
+    estimate_normals(cloud, p.normals, *backend);
+    const NeighbourLists rows = radius_lists_with_self(cloud.positions, p.normal_smoothing.radius);
+    const auto pass_on_fresh_backend = [&] {
+        std::vector<Eigen::Vector3d> out;
+        passes_of(*testing::make_test_opencl_backend())
+            .smooth_normals(cloud.positions, cloud.normals, rows, p.normal_smoothing, out);
+        return out;
+    };
+    ComputeBackend& passes = passes_of(*backend);
+    const HeldInputs outer(passes, {&rows});
+    std::vector<Eigen::Vector3d> first, second;
+    {
+        const HeldInputs inner(passes, {&cloud.positions, &rows});
+        passes.smooth_normals(cloud.positions, cloud.normals, rows, p.normal_smoothing, first);
+    }
+    EXPECT_EQ(first, pass_on_fresh_backend());
+    for (Eigen::Vector3d& q : cloud.positions) q.z() += 0.2 * std::sin(3.0 * q.x());
+    {
+        const HeldInputs inner(passes, {&cloud.positions, &rows});
+        passes.smooth_normals(cloud.positions, cloud.normals, rows, p.normal_smoothing, second);
+    }
+    EXPECT_EQ(second, pass_on_fresh_backend());
+    EXPECT_NE(second, first);
+}
+
 // Boundary detection on lists it may free (the smoothing step's largest: freed on the host once
 // on the device, and on the device after the pass) finds exactly what it finds on lists it only
 // reads, and a later pass on the same backend still gets what it asks for.
