@@ -50,7 +50,7 @@ function(lidar_refine_test path)
                          PROPERTIES LABELS "${labels}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(name IN ITEMS boundary_lists discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
+foreach(name IN ITEMS boundary_lists csr_builder discard_pages grid_index insertable_grid memory_estimate metrics morton_order neighbours parallel
                       point_cloud point_subset progress_meter render shared_lists synth synth_truth
                       tile_grid)
     lidar_refine_test(unit/${name}_test)

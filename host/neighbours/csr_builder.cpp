@@ -80,4 +80,22 @@ NeighbourLists build_member_rows(
     return lists;
 }
 
+std::vector<std::int32_t> offsets_of_lengths(std::size_t count,
+                                             const std::vector<std::int32_t>& lengths) {
+    if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+        throw InputError("neighbours: too many points for int32 neighbour lists (" +
+                         std::to_string(count) + ")");
+    }
+    std::vector<std::int32_t> offsets(count + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        total += static_cast<std::size_t>(lengths[i]);
+        if (total > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+            throw InputError("neighbours: neighbour lists exceed the int32 index range");
+        }
+        offsets[i + 1] = static_cast<std::int32_t>(total);
+    }
+    return offsets;
+}
+
 }  // namespace lidar_refine

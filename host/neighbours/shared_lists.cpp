@@ -4,6 +4,7 @@
 #include <string>
 
 #include "lidar_refine/error.hpp"
+#include "neighbours/csr_builder.hpp"
 #include "neighbours/stage_lists.hpp"
 
 namespace lidar_refine {
@@ -104,34 +105,52 @@ const std::vector<std::int32_t>& SharedNeighbourLists::within(double radius) con
 
 NeighbourLists SharedNeighbourLists::radius_lists_with_self(double radius) const {
     const std::vector<std::int32_t>& counts = within(radius);
-    return build_rows(positions_.size(), [&](std::size_t i, std::vector<std::int32_t>& row) {
+    std::vector<std::int32_t> lengths(counts.size());
+    for (std::size_t i = 0; i < counts.size(); ++i) lengths[i] = counts[i] + 1;
+    return build_sized_rows(lengths, [&](std::size_t i, std::int32_t* out) {
         // The point itself sorts before every neighbour at a larger distance, so its slot lies
         // inside any radius prefix.
         const std::int32_t* first = rows_.begin(i);
-        row.insert(row.end(), first, first + self_slot_[i]);
-        row.push_back(static_cast<std::int32_t>(i));
-        row.insert(row.end(), first + self_slot_[i], first + counts[i]);
+        out = std::copy(first, first + self_slot_[i], out);
+        *out++ = static_cast<std::int32_t>(i);
+        std::copy(first + self_slot_[i], first + counts[i], out);
     });
 }
 
 NeighbourLists SharedNeighbourLists::radius_or_knn_lists(double radius, std::size_t k) const {
     const std::vector<std::int32_t>& counts = within(radius);
     const std::size_t n = positions_.size();
-    return build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& row) {
-        const std::int32_t* first = rows_.begin(i);
-        const auto within_count = static_cast<std::size_t>(counts[i]);
-        // N_r(p) with the point holds within_count + 1 points, the k+1 nearest min(k+1, n).
-        if (n >= k + 1 && within_count >= k) {
-            row.insert(row.end(), first, first + within_count);
-            return;
+    // Each row is a prefix of the point's shared row: N_r(p) with the point holds counts[i] + 1
+    // points, the k+1 nearest min(k+1, n), and the longer is the answer; where the shared row
+    // is shorter than both (a sparse point) the row takes a search of its own.
+    std::vector<std::int32_t> lengths(n);
+    std::vector<std::uint32_t> sparse;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (n >= k + 1 && static_cast<std::size_t>(counts[i]) >= k) {
+            lengths[i] = counts[i];
+        } else if (n >= k + 1 && rows_.count(i) >= k) {
+            // The k+1 nearest less the point itself (or the k nearest others when duplicates
+            // crowd it out) are the first k others of the (distance, index) order.
+            lengths[i] = static_cast<std::int32_t>(k);
+        } else {
+            sparse.push_back(static_cast<std::uint32_t>(i));
         }
-        // The k+1 nearest less the point itself (or the k nearest others when duplicates crowd
-        // it out) are the first k others of the (distance, index) order.
-        if (n >= k + 1 && rows_.count(i) >= k) {
-            row.insert(row.end(), first, first + k);
-            return;
-        }
-        append_sparse_row(i, radius, k, row);
+    }
+    const NeighbourLists sparse_rows =
+        build_rows(sparse.size(), [&](std::size_t m, std::vector<std::int32_t>& row) {
+            append_sparse_row(sparse[m], radius, k, row);
+        });
+    std::vector<std::int32_t> sparse_slot(sparse.empty() ? 0 : n, -1);
+    for (std::size_t m = 0; m < sparse.size(); ++m) {
+        sparse_slot[sparse[m]] = static_cast<std::int32_t>(m);
+        lengths[sparse[m]] = static_cast<std::int32_t>(sparse_rows.count(m));
+    }
+    return build_sized_rows(lengths, [&](std::size_t i, std::int32_t* out) {
+        const bool own_search = !sparse_slot.empty() && sparse_slot[i] >= 0;
+        const std::int32_t* first =
+            own_search ? sparse_rows.begin(static_cast<std::size_t>(sparse_slot[i]))
+                       : rows_.begin(i);
+        std::copy(first, first + lengths[i], out);
     });
 }
 

@@ -2,7 +2,7 @@
 // row exactly the points a scan of all pairs finds, in (distance, index) order, with the
 // distances summed as the searches sum them. On scan lines with duplicates (ties), on roof
 // blocks cut across the boundary, and on a cloud whose extent no grid fits (the k-d tree
-// answers there). build_member_rows against build_rows.
+// answers there).
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "lidar_refine/error.hpp"
-#include "neighbours/csr_builder.hpp"
 #include "neighbours/stage_lists.hpp"
 
 namespace lidar_refine {
@@ -127,37 +125,6 @@ TEST_P(BoundaryListsTest, RowsEqualBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(GridAndTree, BoundaryListsTest, ::testing::Values(false, true));
-
-TEST(BuildMemberRows, EqualsBuildRowsWithEmptyRowsForTheOthers) {
-    const std::size_t n = 5000;
-    std::vector<std::uint32_t> members;
-    for (std::uint32_t i = 3; i < n; i += 7) members.push_back(i);
-    members.push_back(static_cast<std::uint32_t>(n - 1));
-    const auto row = [](std::size_t i, std::vector<std::int32_t>& out) {
-        for (std::size_t m = 0; m < i % 5; ++m) out.push_back(static_cast<std::int32_t>(i + m));
-    };
-    std::vector<std::uint8_t> is_member(n, 0);
-    for (const std::uint32_t m : members) is_member[m] = 1;
-    const NeighbourLists expected =
-        build_rows(n, [&](std::size_t i, std::vector<std::int32_t>& out) {
-            if (is_member[i] != 0) row(i, out);
-        });
-    const NeighbourLists got = build_member_rows(n, members, row);
-    EXPECT_EQ(got.offsets, expected.offsets);
-    EXPECT_EQ(got.indices, expected.indices);
-    EXPECT_GT(got.indices.size(), 0u);
-
-    const NeighbourLists none = build_member_rows(n, {}, row);
-    EXPECT_EQ(none.offsets, std::vector<std::int32_t>(n + 1, 0));
-    EXPECT_TRUE(none.indices.empty());
-}
-
-TEST(BuildMemberRows, RejectsMembersOutOfOrderOrRange) {
-    const auto row = [](std::size_t, std::vector<std::int32_t>&) {};
-    EXPECT_THROW(build_member_rows(10, {4, 2}, row), InvalidParameter);
-    EXPECT_THROW(build_member_rows(10, {4, 4}, row), InvalidParameter);
-    EXPECT_THROW(build_member_rows(10, {10}, row), InvalidParameter);
-}
 
 }  // namespace
 }  // namespace lidar_refine
