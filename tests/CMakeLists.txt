@@ -73,7 +73,7 @@ lidar_refine_test(cli/tile_cli_test)
 # The render test reads the PNGs back with libpng.
 target_link_libraries(render_cli_test PRIVATE PNG::PNG)
 if(LIDAR_REFINE_WITH_OPENCL)
-    lidar_refine_test(opencl/atan2_lanes_test)
+    lidar_refine_test(opencl/kernel_lanes_test)
     lidar_refine_test(opencl/colour_grid_test)
     lidar_refine_test(opencl/largest_gap_test)
     lidar_refine_test(opencl/sliced_rows_test)
