@@ -63,7 +63,9 @@ void upload_components(cl_command_queue queue, DeviceBuffer& buffer, std::size_t
     for (int c = 0; c < components; ++c) {
         buffer.write_mapped(queue, static_cast<std::size_t>(c) * stride, stride, [&](void* mapped) {
             auto* component = static_cast<cl_float*>(mapped);
-            std::fill(component, component + stride, 0.0f);
+            parallel_for_chunks(stride, [&](std::size_t begin, std::size_t end) {
+                std::fill(component + begin, component + end, 0.0f);
+            });
             parallel_for_each_point(slot_of.size(),
                                     [&](std::size_t i) { component[slot_of[i]] = value(i, c); });
         });
@@ -104,13 +106,19 @@ struct SlotBuffers {
 };
 
 // Writes a one-byte or int field, one entry per slot (`value(i)` for the point in slot_of[i];
-// empty slots zero).
+// empty slots zero), straight into the mapped buffer.
 template <class T, class Value>
 void upload_slots(cl_command_queue queue, Buffer<T>& buffer, std::size_t stride,
                   const std::vector<std::uint32_t>& slot_of, const Value& value) {
-    std::vector<T> slots(stride, T{0});
-    for (std::size_t i = 0; i < slot_of.size(); ++i) slots[slot_of[i]] = value(i);
-    buffer.upload(queue, slots);
+    buffer.discard_and_resize(stride);
+    buffer.write_mapped(queue, 0, stride, [&](void* mapped) {
+        auto* slots = static_cast<T*>(mapped);
+        parallel_for_chunks(stride, [&](std::size_t begin, std::size_t end) {
+            std::fill(slots + begin, slots + end, T{0});
+        });
+        parallel_for_each_point(slot_of.size(),
+                                [&](std::size_t i) { slots[slot_of[i]] = value(i); });
+    });
 }
 
 // Appends the points the passes inserted (slots past each cell's own points, cell by cell) with
