@@ -2,8 +2,10 @@
 /// @file parallel.hpp
 /// The host's one threading primitive.
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace lidar_refine {
 
@@ -46,6 +48,27 @@ void parallel_for_each_point(std::size_t count, const Body& body) {
     parallel_for_chunks(count, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) body(i);
     });
+}
+
+/// Sorts `values` by `less` on host_thread_count() threads: a fixed number of pieces (by the
+/// size alone) sorted at once, then merged pairwise. Under a total order (or one whose
+/// equivalent elements are equal) that is std::sort's result, whatever the thread count.
+template <class T, class Less>
+void parallel_sort(std::vector<T>& values, const Less& less) {
+    constexpr std::size_t kPieceFloor = std::size_t{1} << 16;
+    const std::size_t n = values.size();
+    std::size_t pieces = 1;
+    while (pieces < 8 && n / (2 * pieces) >= kPieceFloor) pieces *= 2;
+    const auto bound = [&](std::size_t k) {
+        return values.begin() + static_cast<std::ptrdiff_t>(n * k / pieces);
+    };
+    parallel_for_tasks(pieces, [&](std::size_t k) { std::sort(bound(k), bound(k + 1), less); });
+    for (std::size_t width = 1; width < pieces; width *= 2) {
+        parallel_for_tasks(pieces / (2 * width), [&](std::size_t pair) {
+            const std::size_t k = 2 * width * pair;
+            std::inplace_merge(bound(k), bound(k + width), bound(k + 2 * width), less);
+        });
+    }
 }
 
 }  // namespace lidar_refine

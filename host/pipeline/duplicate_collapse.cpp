@@ -4,6 +4,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/parallel.hpp"
+
 namespace lidar_refine {
 namespace {
 
@@ -40,7 +42,7 @@ DuplicateCollapse::DuplicateCollapse(PointCloud& cloud) {
     std::vector<std::uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
     const auto& p = cloud.positions;
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    parallel_sort(order, [&](std::uint32_t a, std::uint32_t b) {
         if (p[a].x() != p[b].x()) return p[a].x() < p[b].x();
         if (p[a].y() != p[b].y()) return p[a].y() < p[b].y();
         if (p[a].z() != p[b].z()) return p[a].z() < p[b].z();

@@ -8,6 +8,7 @@
 
 #include "core/constants.hpp"
 #include "core/dense_cells.hpp"
+#include "core/parallel.hpp"
 #include "core/validation.hpp"
 #include "lidar_refine/error.hpp"
 #include "lidar_refine/log.hpp"
@@ -28,7 +29,7 @@ bool lexicographic_less(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 std::vector<Eigen::Vector3d> distinct_positions(const std::vector<Eigen::Vector3d>& positions,
                                                 std::size_t& duplicates) {
     std::vector<Eigen::Vector3d> sorted = positions;
-    std::sort(sorted.begin(), sorted.end(), lexicographic_less);
+    parallel_sort(sorted, lexicographic_less);
     const auto last = std::unique(sorted.begin(), sorted.end());
     duplicates = static_cast<std::size_t>(sorted.end() - last);
     sorted.erase(last, sorted.end());

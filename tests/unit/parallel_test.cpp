@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -77,6 +80,27 @@ TEST(ParallelForTasks, ZeroTasksRunNothing) {
     bool ran = false;
     parallel_for_tasks(0, [&](std::size_t) { ran = true; });
     EXPECT_FALSE(ran);
+}
+
+// Sizes below, at and well above the piece size (1, 2, 4 and 8 pieces), many equal keys, on one
+// and on two threads: std::sort's order each time.
+TEST(ParallelSort, GivesStdSortsOrderOnAnyThreadCount) {
+    std::mt19937 rng(9);
+    for (const std::size_t n :
+         {std::size_t{0}, std::size_t{1}, std::size_t{1000}, std::size_t{1} << 17,
+          (std::size_t{1} << 18) + 3, std::size_t{1} << 20}) {
+        std::vector<std::uint64_t> values(n);
+        std::uniform_int_distribution<std::uint64_t> key(0, n / 4 + 1);
+        for (std::uint64_t& v : values) v = key(rng);
+        std::vector<std::uint64_t> expected = values;
+        std::sort(expected.begin(), expected.end());
+        for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+            const ScopedHostThreadLimit limit(threads);
+            std::vector<std::uint64_t> sorted = values;
+            parallel_sort(sorted, [](std::uint64_t a, std::uint64_t b) { return a < b; });
+            EXPECT_EQ(sorted, expected) << n << " values, " << threads << " threads";
+        }
+    }
 }
 
 TEST(ScopedHostThreadLimit, CapsThisThreadOnlyAndRestoresOnExit) {
