@@ -104,6 +104,7 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
     }
     ConcurrentDisjointSets sets(n);
     const double r_sq = params.radius * params.radius;
+    const double past_r_sq = r_sq * (1.0 + 1e-9);
     const auto minimum = static_cast<std::size_t>(params.min_neighbours);
     parallel_for_chunks(n, [&](std::size_t begin, std::size_t end) {
         std::vector<std::uint32_t> kept;
@@ -114,10 +115,13 @@ std::size_t compute_roof_blocks_with_lists(PointCloud& cloud, const BoundaryPara
             std::size_t within_radius = 0;
             for (const std::int32_t* j = lists.begin(i); j != lists.end(i); ++j) {
                 const auto k = static_cast<std::size_t>(*j);
+                const double d_sq = (cloud.positions[k] - cloud.positions[i]).squaredNorm();
+                // Past r (with room for the rounding of the rows' own distances, by which they
+                // are sorted) with `minimum` kept, no later candidate is used.
+                if (d_sq > past_r_sq && kept.size() >= minimum) break;
                 if (k == i || !same_surface(cloud, i, k, params.height_tolerance)) continue;
                 kept.push_back(static_cast<std::uint32_t>(k));
-                if ((cloud.positions[k] - cloud.positions[i]).squaredNorm() <= r_sq)
-                    within_radius = kept.size();
+                if (d_sq <= r_sq) within_radius = kept.size();
             }
             const std::size_t used = std::max(within_radius, std::min(minimum, kept.size()));
             for (std::size_t u = 0; u < used; ++u) {
