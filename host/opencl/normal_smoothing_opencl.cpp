@@ -32,13 +32,8 @@ void OpenClBackend::smooth_normals_repeatedly(const std::vector<Eigen::Vector3d>
     // one-pass loop's result exactly.
     holders_.vectors_a = nullptr;
     for (int it = 0; it < iterations; ++it) {
-        KernelArgs(kernel)
-            .points(workspace_.positions, n)
-            .field(workspace_.vectors_a)
-            .sliced_lists(workspace_.sliced_a)
-            .bilateral_weights(params.sigma_f, params.sigma_g_deg)
-            .field(workspace_.vectors_out);
-        session_.enqueue(kernel, n, workspace_.sliced_a.slice);
+        run_smoothing_pass(kernel, n, workspace_.vectors_a, workspace_.vectors_out.buffer(),
+                           params.sigma_f, params.sigma_g_deg);
         std::swap(workspace_.vectors_a, workspace_.vectors_out);
     }
     download_vectors(queue, workspace_.vectors_a, normals);

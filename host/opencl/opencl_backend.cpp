@@ -84,13 +84,20 @@ void OpenClBackend::upload_rows_releasing(cl_command_queue queue, NeighbourLists
 
 void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count,
                              std::vector<Eigen::Vector3d>& out) {
-    run_pass(kernel, count, session_.work_group_size(), out);
+    session_.enqueue(kernel, count);
+    download_vectors(session_.queue(), workspace_.vectors_out, out);
 }
 
-void OpenClBackend::run_pass(cl_kernel kernel, std::size_t count, std::size_t local,
-                             std::vector<Eigen::Vector3d>& out) {
-    session_.enqueue(kernel, count, local);
-    download_vectors(session_.queue(), workspace_.vectors_out, out);
+void OpenClBackend::run_smoothing_pass(cl_kernel kernel, std::size_t count, const PointField& input,
+                                       const DeviceBuffer& output, double sigma_f,
+                                       double sigma_g_deg) {
+    KernelArgs(kernel)
+        .points(workspace_.positions, count)
+        .field(input)
+        .sliced_lists(workspace_.sliced_a)
+        .bilateral_weights(sigma_f, sigma_g_deg)
+        .buffer(output);
+    session_.enqueue(kernel, count, workspace_.sliced_a.slice);
 }
 
 }  // namespace opencl

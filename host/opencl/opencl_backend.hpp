@@ -140,9 +140,11 @@ class OpenClBackend final : public ComputeBackend {
                                 const NeighbourLists& neighbours, NeighbourLists* release,
                                 const BoundaryParams& params, BoundaryDetection& out);
     void run_pass(cl_kernel kernel, std::size_t count, std::vector<Eigen::Vector3d>& out);
-    // The same in work-groups of `local` items (a sliced-row kernel: its rows' slice).
-    void run_pass(cl_kernel kernel, std::size_t count, std::size_t local,
-                  std::vector<Eigen::Vector3d>& out);
+    // Sets the arguments the two bilateral smoothing kernels share (the positions, `input`, the
+    // rows in slices of sliced_a, the weights) and launches them over `count` points in work
+    // groups of the rows' slice, after `output` is set as the last argument.
+    void run_smoothing_pass(cl_kernel kernel, std::size_t count, const PointField& input,
+                            const DeviceBuffer& output, double sigma_f, double sigma_g_deg);
 
     Session session_;
     Workspace workspace_;

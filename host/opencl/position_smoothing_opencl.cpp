@@ -18,13 +18,8 @@ void OpenClBackend::smooth_positions(const std::vector<Eigen::Vector3d>& positio
                        workspace_.sliced_a, holders_.sliced_a);
     workspace_.floats_a.resize(queue, n);
     cl_kernel kernel = session_.kernel("position_smoothing");
-    KernelArgs(kernel)
-        .points(workspace_.positions, n)
-        .field(workspace_.vectors_a)
-        .sliced_lists(workspace_.sliced_a)
-        .bilateral_weights(params.sigma_f, params.sigma_g_deg)
-        .buffer(workspace_.floats_a);
-    session_.enqueue(kernel, n, workspace_.sliced_a.slice);
+    run_smoothing_pass(kernel, n, workspace_.vectors_a, workspace_.floats_a, params.sigma_f,
+                       params.sigma_g_deg);
     const std::vector<float> moves = workspace_.floats_a.download(queue);
     positions_out.resize(n);
     parallel_for_each_point(n, [&](std::size_t i) {

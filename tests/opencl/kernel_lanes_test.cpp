@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -20,15 +19,12 @@
 #include "opencl/runtime/kernel_args.hpp"
 #include "opencl/runtime/kernel_source.hpp"
 #include "opencl/runtime/session.hpp"
+#include "support/float_bits.hpp"
 
 namespace lidar_refine {
 namespace {
 
-std::uint32_t bits_of(float v) {
-    std::uint32_t b = 0;
-    std::memcpy(&b, &v, sizeof b);
-    return b;
-}
+using testing::bits_of;
 
 // Work-item g computes lanes 8g .. 8g + 7 both ways.
 const char* const kAnglesKernel =

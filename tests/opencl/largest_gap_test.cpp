@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "opencl/runtime/kernel_args.hpp"
 #include "opencl/runtime/kernel_source.hpp"
 #include "opencl/runtime/session.hpp"
+#include "support/float_bits.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -32,11 +32,7 @@ float sorted_largest_gap(std::vector<float> angles) {
     return gap;
 }
 
-std::uint32_t bits_of(float v) {
-    std::uint32_t b = 0;
-    std::memcpy(&b, &v, sizeof b);
-    return b;
-}
+using testing::bits_of;
 
 // Each set is one work-item: its angles copied into private memory, as the boundary kernel holds
 // them, with their extremes.
