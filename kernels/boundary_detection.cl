@@ -30,10 +30,6 @@
 #include "common.clh"
 #include "largest_gap.clh"
 
-#if LR_BOUNDARY_SORT_CAP % 8 != 0
-#error "the angles are computed eight at a time: LR_BOUNDARY_SORT_CAP must be a multiple of 8"
-#endif
-
 typedef struct {
     float3 n, u, v;
     float h, coincident_sq;
@@ -94,7 +90,8 @@ __kernel void boundary_detection(__global const float* positions, const int stri
     /* The neighbourhood is the first `used` kept candidates, used = max(within, min(m, kept
      * overall)): one pass that stops once the radius prefix is done and m are kept finds it. */
     const int radius_count = radius_counts[i];
-    float qx[LR_BOUNDARY_SORT_CAP], qy[LR_BOUNDARY_SORT_CAP], angles[LR_BOUNDARY_SORT_CAP];
+    /* The kept projections (y in `angles`, which become their angles below). */
+    float qx[LR_BOUNDARY_SORT_CAP], angles[LR_BOUNDARY_SORT_CAP];
     float2 centroid = (float2)(0.0f);
     float distance_sum = 0.0f;
     float2 q;
@@ -105,21 +102,14 @@ __kernel void boundary_detection(__global const float* positions, const int stri
         distance_sum += sqrt(lr_dot2(q, q));
         if (used < LR_BOUNDARY_SORT_CAP) {
             qx[used] = q.x;
-            qy[used] = q.y;
+            angles[used] = q.y;
         }
         ++used;
     }
-    /* The kept projections' angles eight at a time (lr_atan2_8: lr_atan2's floats), the tail of
-     * the last eight padded with (1, 0). */
+    /* Their angles eight at a time (lr_atan2's floats); every kept projection lies off the
+     * centre by the test project() made, so none becomes NaN. */
     const int stored = min(used, LR_BOUNDARY_SORT_CAP);
-    const int padded = (stored + 7) & ~7;
-    for (int k = stored; k < padded; ++k) {
-        qx[k] = 1.0f;
-        qy[k] = 0.0f;
-    }
-    for (int k = 0; k < padded; k += 8) {
-        vstore8(lr_atan2_8(vload8(0, qy + k), vload8(0, qx + k)), 0, angles + k);
-    }
+    lr_angles_in_place(qx, angles, stored, f.coincident_sq);
     float lowest = INFINITY, highest = -INFINITY;
     for (int k = 0; k < stored; ++k) {
         lowest = fmin(lowest, angles[k]);
