@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "opencl/runtime/kernel_args.hpp"
-#include "opencl/runtime/kernel_source.hpp"
 #include "opencl/runtime/session.hpp"
 #include "support/float_bits.hpp"
+#include "support/opencl_fixtures.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -77,11 +77,9 @@ TEST(Atan2Lanes, EightAtOnceGiveTheScalarAnglesBitForBit) {
     const Pairs pairs = hard_pairs();
     const std::size_t n = pairs.y.size();
     opencl::Session session{OpenClOptions{}};
-    const std::string source = opencl::kernel_source("common.clh") + kAnglesKernel;
-    const opencl::ProgramHandle program = session.device().build("angles", source, "");
-    cl_int code = CL_SUCCESS;
-    const opencl::KernelHandle kernel(clCreateKernel(program.get(), "angles", &code));
-    ASSERT_EQ(code, CL_SUCCESS);
+    const opencl::KernelHandle kernel =
+        testing::build_snippet_kernel(session, "common.clh", kAnglesKernel, "angles");
+    ASSERT_NE(kernel.get(), nullptr);
     opencl::Buffer<float> ys(session.context()), xs(session.context());
     opencl::Buffer<float> lanes(session.context()), scalars(session.context());
     ys.upload(session.queue(), pairs.y);
@@ -207,12 +205,10 @@ TEST(NearMask, SetsABitExactlyWhereTheScalarTestPasses) {
     }
 
     opencl::Session session{OpenClOptions{}};
-    const std::string source = opencl::kernel_source("colour_pass.clh") + kMaskKernel;
-    const opencl::ProgramHandle program =
-        session.device().build("masks", source, "-DLR_MAX_NEIGHBOURS=64 -DLR_MAX_TRIED=16");
-    cl_int code = CL_SUCCESS;
-    const opencl::KernelHandle kernel(clCreateKernel(program.get(), "masks", &code));
-    ASSERT_EQ(code, CL_SUCCESS);
+    const opencl::KernelHandle kernel =
+        testing::build_snippet_kernel(session, "colour_pass.clh", kMaskKernel, "masks",
+                                      "-DLR_MAX_NEIGHBOURS=64 -DLR_MAX_TRIED=16");
+    ASSERT_NE(kernel.get(), nullptr);
     const MaskRun first = run_masks(session, kernel.get(), fields, stride, count, corner, queries);
     // Again at radii through one slot exactly and one float inside it.
     std::vector<float> edges = queries;

@@ -14,9 +14,9 @@
 
 #include "kernels/shared_types.h"
 #include "opencl/runtime/kernel_args.hpp"
-#include "opencl/runtime/kernel_source.hpp"
 #include "opencl/runtime/session.hpp"
 #include "support/float_bits.hpp"
+#include "support/opencl_fixtures.hpp"
 
 namespace lidar_refine {
 namespace {
@@ -55,11 +55,8 @@ const char* const kGapKernel =
 
 std::vector<float> device_gaps(const std::vector<std::vector<float>>& sets) {
     opencl::Session session{OpenClOptions{}};
-    const std::string source = opencl::kernel_source("largest_gap.clh") + kGapKernel;
-    const opencl::ProgramHandle program = session.device().build("gaps", source, "");
-    cl_int code = CL_SUCCESS;
-    const opencl::KernelHandle kernel(clCreateKernel(program.get(), "gaps", &code));
-    EXPECT_EQ(code, CL_SUCCESS);
+    const opencl::KernelHandle kernel =
+        testing::build_snippet_kernel(session, "largest_gap.clh", kGapKernel, "gaps");
     std::vector<float> flat;
     std::vector<std::int32_t> offsets{0};
     for (const auto& set : sets) {

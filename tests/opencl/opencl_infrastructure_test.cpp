@@ -423,15 +423,14 @@ TEST(OpenClKernels, AWorkGroupSizeAboveTheLimitIsAClearError) {
 // std::atan2 on the float inputs, around the whole circle and near the octant seams.
 TEST(OpenClKernels, TheAtan2HelperIsAccurateToFloatResolution) {
     opencl::Session session{OpenClOptions{}};
-    const std::string source = opencl::kernel_source("common.clh") +
-                               "__kernel void angles(__global const float* y, __global const "
-                               "float* x, __global float* out) {\n"
-                               "    const int i = get_global_id(0);\n"
-                               "    out[i] = lr_atan2(y[i], x[i]);\n}\n";
-    const opencl::ProgramHandle program = session.device().build("angles", source, "");
-    cl_int code = CL_SUCCESS;
-    const opencl::KernelHandle kernel(clCreateKernel(program.get(), "angles", &code));
-    ASSERT_EQ(code, CL_SUCCESS);
+    const opencl::KernelHandle kernel = testing::build_snippet_kernel(
+        session, "common.clh",
+        "__kernel void angles(__global const float* y, __global const float* x, __global float* "
+        "out) {\n"
+        "    const int i = get_global_id(0);\n"
+        "    out[i] = lr_atan2(y[i], x[i]);\n}\n",
+        "angles");
+    ASSERT_NE(kernel.get(), nullptr);
     std::vector<float> ys, xs;
     for (int k = 0; k < 64 * 1024; ++k) {
         const double angle = -3.14159265358979 + 6.28318530717958 * k / (64.0 * 1024.0);

@@ -1,5 +1,7 @@
 #include "support/opencl_fixtures.hpp"
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "lidar_refine/io.hpp"
 #include "lidar_refine/opencl.hpp"
+#include "opencl/runtime/kernel_source.hpp"
 #include "synth/synth.hpp"
 
 namespace lidar_refine::testing {
@@ -103,6 +106,17 @@ std::string cloud_bytes(const PointCloud& cloud) {
     append(cloud.normals);
     for (const PointLabel label : cloud.labels) bytes.push_back(static_cast<char>(label));
     return bytes;
+}
+
+opencl::KernelHandle build_snippet_kernel(opencl::Session& session, const std::string& header,
+                                          const std::string& snippet, const std::string& name,
+                                          const std::string& options) {
+    const opencl::ProgramHandle program =
+        session.device().build(name, opencl::kernel_source(header) + snippet, options);
+    cl_int code = CL_SUCCESS;
+    opencl::KernelHandle kernel(clCreateKernel(program.get(), name.c_str(), &code));
+    EXPECT_EQ(code, CL_SUCCESS) << name;
+    return kernel;
 }
 
 }  // namespace lidar_refine::testing

@@ -12,6 +12,8 @@
 #include "lidar_refine/backend.hpp"
 #include "lidar_refine/point_cloud.hpp"
 #include "neighbours/neighbours.hpp"
+#include "opencl/runtime/cl_handle.hpp"
+#include "opencl/runtime/session.hpp"
 
 namespace lidar_refine::testing {
 
@@ -21,6 +23,13 @@ std::unique_ptr<Backend> make_test_opencl_backend(std::size_t work_group_size = 
 
 /// One backend per test process, so kernels are built once per process.
 Backend& shared_opencl_backend();
+
+/// Kernel `name` of the OpenCL C `snippet`, compiled after kernels/`header` (with what that
+/// includes) and `options`: the tests that hold a kernel helper to the code it stands for.
+/// Fails the calling test when the kernel cannot be made.
+opencl::KernelHandle build_snippet_kernel(opencl::Session& session, const std::string& header,
+                                          const std::string& snippet, const std::string& name,
+                                          const std::string& options = "");
 
 /// An input cloud with a name for failure messages.
 struct NamedCloud {
